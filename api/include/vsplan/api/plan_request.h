@@ -1,0 +1,58 @@
+#pragma once
+// The body of a planning request as plain structs: what the user observed (an
+// EstimationProblem) plus what the plan must respect and how to plan it.
+// Constraint and planner options are kept here, as the wire gives them, until
+// core has types for them; every field is optional (absent = the planner's
+// default). Frame: the initial camera frame (x right, y down, z forward), as
+// everywhere in a plan.
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vsplan/core/pose_estimation.h"
+
+namespace vsplan::api {
+
+// A sphere the camera centre must stay out of.
+struct ObstacleSpec {
+  Eigen::Vector3d center_m = Eigen::Vector3d::Zero();  // metres, initial camera frame
+  double safe_distance_m = 0.0;                        // metres, > 0
+};
+
+// A half-space the camera centre must stay in: normal . c <= offset_m.
+struct WorkspaceHalfSpaceSpec {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // initial camera frame, nonzero (any length)
+  double offset_m = 0.0;                              // metres
+};
+
+struct PlanConstraintsSpec {
+  std::optional<double> image_margin_px;  // pixels from the image border, >= 0
+  std::optional<double> min_depth_m;      // metres along the optical axis, >= 0
+  std::optional<std::vector<ObstacleSpec>> obstacles;
+  std::optional<std::vector<WorkspaceHalfSpaceSpec>> workspace;
+  std::optional<double> max_linear_speed_mps;    // metres per second, > 0
+  std::optional<double> max_angular_speed_radps;  // radians per second, > 0
+};
+
+enum class PlannerMethod { kMaxMin, kSos, kPbvs };  // wire: "maxmin", "sos", "pbvs"
+enum class PlannerObjective { kFeasible, kMaxMargin };  // wire: "feasible", "max_margin"
+
+struct PlannerSpec {
+  std::optional<PlannerMethod> method;
+  std::optional<int> rotation_degree;     // polynomial degree of the rotation path, 1..4
+  std::optional<int> translation_degree;  // polynomial degree of the translation path, 1..4
+  std::optional<PlannerObjective> objective;
+  std::optional<double> time_limit_ms;    // milliseconds, > 0
+  std::optional<double> sample_period_s;  // seconds, > 0 (PBVS/MPC)
+  std::optional<int> horizon_steps;       // 1..1000 (PBVS/MPC)
+};
+
+struct PlanRequest {
+  EstimationProblem problem;
+  std::optional<PlanConstraintsSpec> constraints;  // absent on the wire = nullopt
+  std::optional<PlannerSpec> planner;              // absent on the wire = nullopt
+};
+
+}  // namespace vsplan::api

@@ -1,0 +1,135 @@
+#include "vsplan/api/request_codec.h"
+
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "json_fields.h"
+#include "vsplan/core/result.h"
+#include "wire_objects.h"
+
+namespace vsplan::api {
+namespace internal {
+namespace {
+
+struct Correspondence {
+  Eigen::Vector2d pixel_initial;  // px
+  Eigen::Vector2d pixel_desired;  // px
+};
+
+std::optional<Correspondence> ReadCorrespondence(const Field& field) {
+  const ViolationCheckpoint checkpoint(field);
+  const ObjectReader object(field, {"initial", "desired"});
+  if (!object.present()) return std::nullopt;
+  Correspondence correspondence;
+  correspondence.pixel_initial = ReadVector2(object.Required("initial")).value_or(Eigen::Vector2d::Zero());
+  correspondence.pixel_desired = ReadVector2(object.Required("desired")).value_or(Eigen::Vector2d::Zero());
+  return checkpoint.Checked(correspondence);
+}
+
+std::optional<PlanRequest> ReadPlanRequest(const Field& body) {
+  const ViolationCheckpoint checkpoint(body);
+  const ObjectReader object(body, {"camera", "correspondences", "target_model", "scale",
+                                   "constraints", "planner"});
+  if (!object.present()) return std::nullopt;
+  PlanRequest request;
+  EstimationProblem& problem = request.problem;
+  problem.camera = ReadCamera(object.Required("camera")).value_or(CameraIntrinsics{});
+  const auto correspondences = ReadArrayOf(object.Required("correspondences"), ReadCorrespondence);
+  for (const Correspondence& correspondence : correspondences.value_or(std::vector<Correspondence>{})) {
+    problem.pixels_initial.push_back(correspondence.pixel_initial);
+    problem.pixels_desired.push_back(correspondence.pixel_desired);
+  }
+  problem.target_model_desired_m = ReadArrayOf(object.Optional("target_model"), ReadVector3);
+  problem.camera_distance_m = ReadScale(object.Optional("scale"));
+  request.constraints = ReadPlanConstraints(object.Optional("constraints"));
+  request.planner = ReadPlanner(object.Optional("planner"));
+  return checkpoint.Checked(std::move(request));
+}
+
+// Core names a correspondence "correspondence <i> (<view>) ..." or
+// "correspondence <i> ...": point at it when the message does, else at the
+// array.
+std::string PointerOfCorrespondence(const std::string& message) {
+  int index = -1;
+  char view[8] = {};
+  const int matched = std::sscanf(message.c_str(), "correspondence %d (%7[a-z])", &index, view);
+  if (matched < 1 || index < 0) return "/correspondences";
+  std::string pointer = "/correspondences/" + std::to_string(index);
+  const std::string_view view_name(view);
+  if (matched == 2 && (view_name == "initial" || view_name == "desired")) {
+    pointer.append("/").append(view_name);
+  }
+  return pointer;
+}
+
+// The request field that a core validation error is about.
+std::string PointerOfCoreError(const Error& error) {
+  switch (error.code) {
+    case ErrorCode::kInvalidCamera:
+      return "/camera";
+    case ErrorCode::kInvalidScale:
+      return "/scale/distance_m";
+    case ErrorCode::kTargetModelSizeMismatch:
+    case ErrorCode::kInvalidTargetModel:
+      return "/target_model";
+    default:
+      return PointerOfCorrespondence(error.message);
+  }
+}
+
+}  // namespace
+
+std::optional<double> ReadScale(const Field& field) {
+  const ViolationCheckpoint checkpoint(field);
+  const ObjectReader object(field, {"distance_m"});
+  if (!object.present()) return std::nullopt;
+  const std::optional<double> distance_m =
+      ReadNumber(object.Required("distance_m"), NumberRange::Positive());
+  if (!distance_m) return std::nullopt;
+  return checkpoint.Checked(*distance_m);
+}
+
+Json WriteScale(double distance_m) { return {{"distance_m", distance_m}}; }
+
+}  // namespace internal
+
+ApiResult<PlanRequest> ParsePlanRequest(std::string_view text) {
+  return internal::ParseAndDecode<PlanRequest>(text, DecodePlanRequest);
+}
+
+ApiResult<PlanRequest> DecodePlanRequest(const nlohmann::json& body) {
+  ApiResult<PlanRequest> request = internal::ReadDocument<PlanRequest>(body, internal::ReadPlanRequest);
+  if (!request.ok()) return request;
+  if (const std::optional<Error> error = ValidateEstimationProblem(request.value().problem)) {
+    return std::vector<ApiError>{ApiErrorFromCore(*error, internal::PointerOfCoreError(*error))};
+  }
+  return request;
+}
+
+nlohmann::json EncodePlanRequest(const PlanRequest& request) {
+  using internal::Json;
+  const EstimationProblem& problem = request.problem;
+  VSPLAN_CHECK(problem.pixels_initial.size() == problem.pixels_desired.size());
+  Json correspondences = Json::array();
+  for (std::size_t i = 0; i < problem.pixels_initial.size(); ++i) {
+    correspondences.push_back({{"initial", internal::WriteVector(problem.pixels_initial[i])},
+                               {"desired", internal::WriteVector(problem.pixels_desired[i])}});
+  }
+  Json body = {{"camera", internal::WriteCamera(problem.camera)},
+               {"correspondences", std::move(correspondences)}};
+  if (problem.target_model_desired_m) {
+    Json points = Json::array();
+    for (const Eigen::Vector3d& point : *problem.target_model_desired_m) {
+      points.push_back(internal::WriteVector(point));
+    }
+    body["target_model"] = std::move(points);
+  }
+  if (problem.camera_distance_m) body["scale"] = internal::WriteScale(*problem.camera_distance_m);
+  if (request.constraints) body["constraints"] = internal::WritePlanConstraints(*request.constraints);
+  if (request.planner) body["planner"] = internal::WritePlanner(*request.planner);
+  return body;
+}
+
+}  // namespace vsplan::api

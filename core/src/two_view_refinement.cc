@@ -1,0 +1,237 @@
+#include "vsplan/core/two_view_refinement.h"
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <Eigen/Dense>
+
+#include "levenberg_marquardt.h"
+#include "vsplan/core/rotation.h"
+
+namespace vsplan {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Marquardt scaling: damp each diagonal entry in proportion to itself.
+void Damp(Eigen::MatrixXd* normal_matrix, double damping) {
+  for (int i = 0; i < normal_matrix->rows(); ++i) {
+    (*normal_matrix)(i, i) += damping * std::max((*normal_matrix)(i, i), 1e-9);
+  }
+}
+
+struct TwoViewStep {
+  Eigen::VectorXd camera;               // rotation (3) then translation tangent (0 or 2)
+  std::vector<Eigen::VectorXd> points;  // 2 (direction tangent) or 3 each
+};
+
+class TwoViewProblem {
+ public:
+  TwoViewProblem(const TwoViewObservations& observations, TranslationModel model)
+      : observations_(observations), model_(model) {}
+
+  double Cost(const TwoViewState& state) const {
+    double cost = 0.0;
+    for (int j : observations_.indices) {
+      cost += TwoViewResidual(*observations_.camera, state.R_initial_desired, state.t_initial_desired,
+                              state.points_initial[j], (*observations_.pixels_initial)[j],
+                              (*observations_.pixels_desired)[j])
+                  .squaredNorm();
+    }
+    return std::isfinite(cost) ? cost : kInfinity;
+  }
+
+  std::optional<TwoViewStep> SolveStep(const TwoViewState& state, double damping) const {
+    const int camera_dof = model_ == TranslationModel::kZero ? 3 : 5;
+    const int point_dof = model_ == TranslationModel::kZero ? 2 : 3;
+    const Eigen::Matrix<double, 3, 2> translation_basis = TangentBasis(state.t_initial_desired.normalized());
+    Eigen::MatrixXd U = Eigen::MatrixXd::Zero(camera_dof, camera_dof);
+    Eigen::VectorXd gradient_camera = Eigen::VectorXd::Zero(camera_dof);
+    Eigen::MatrixXd reduced = Eigen::MatrixXd::Zero(camera_dof, camera_dof);
+    Eigen::VectorXd reduced_rhs = Eigen::VectorXd::Zero(camera_dof);
+    struct PointBlock {
+      Eigen::MatrixXd V_inverse, W;
+      Eigen::VectorXd gradient;
+    };
+    std::vector<PointBlock> blocks(state.points_initial.size());
+    for (int j : observations_.indices) {
+      const Eigen::Vector3d& point = state.points_initial[j];
+      Eigen::Matrix<double, 4, 9> J;
+      if (!TwoViewResidualJacobian(*observations_.camera, state.R_initial_desired, state.t_initial_desired, point,
+                                   &J)) {
+        return std::nullopt;
+      }
+      const Eigen::Vector4d r = TwoViewResidual(*observations_.camera, state.R_initial_desired,
+                                                state.t_initial_desired, point, (*observations_.pixels_initial)[j],
+                                                (*observations_.pixels_desired)[j]);
+      Eigen::MatrixXd J_camera(4, camera_dof);
+      J_camera.leftCols(3) = J.leftCols(3);
+      if (camera_dof == 5) J_camera.rightCols(2) = J.middleCols(3, 3) * translation_basis;
+      const Eigen::MatrixXd J_point = point_dof == 2 ? Eigen::MatrixXd(J.rightCols(3) * TangentBasis(point))
+                                                     : Eigen::MatrixXd(J.rightCols(3));
+      U += J_camera.transpose() * J_camera;
+      gradient_camera -= J_camera.transpose() * r;
+      Eigen::MatrixXd V = J_point.transpose() * J_point;
+      Damp(&V, damping);
+      PointBlock& block = blocks[j];
+      block.V_inverse = V.inverse();
+      block.W = J_camera.transpose() * J_point;
+      block.gradient = -J_point.transpose() * r;
+      reduced -= block.W * block.V_inverse * block.W.transpose();
+      reduced_rhs -= block.W * block.V_inverse * block.gradient;
+    }
+    Damp(&U, damping);
+    reduced += U;
+    reduced_rhs += gradient_camera;
+    TwoViewStep step;
+    step.camera = reduced.ldlt().solve(reduced_rhs);
+    if (!step.camera.allFinite()) return std::nullopt;
+    step.points.resize(state.points_initial.size());
+    for (int j : observations_.indices) {
+      const PointBlock& block = blocks[j];
+      step.points[j] = block.V_inverse * (block.gradient - block.W.transpose() * step.camera);
+    }
+    return step;
+  }
+
+  TwoViewState Apply(const TwoViewState& state, const TwoViewStep& step) const {
+    TwoViewState next = state;
+    next.R_initial_desired = state.R_initial_desired * ExpSO3(step.camera.head<3>());
+    if (model_ == TranslationModel::kUnitNorm) {
+      const Eigen::Vector3d t = state.t_initial_desired.normalized();
+      next.t_initial_desired = (t + TangentBasis(t) * step.camera.tail<2>()).normalized();
+    }
+    for (int j : observations_.indices) {
+      const Eigen::Vector3d& point = state.points_initial[j];
+      if (model_ == TranslationModel::kZero) {
+        next.points_initial[j] = (point + TangentBasis(point) * step.points[j]).normalized();
+      } else {
+        next.points_initial[j] = point + step.points[j];
+      }
+    }
+    return next;
+  }
+
+  double StepNorm(const TwoViewStep& step) const {
+    double squared = step.camera.squaredNorm();
+    for (int j : observations_.indices) squared += step.points[j].squaredNorm();
+    return std::sqrt(squared);
+  }
+
+  double StateNorm(const TwoViewState& state) const {
+    double squared = 1.0 + state.t_initial_desired.squaredNorm();
+    for (int j : observations_.indices) squared += state.points_initial[j].squaredNorm();
+    return std::sqrt(squared);
+  }
+
+ private:
+  const TwoViewObservations& observations_;
+  TranslationModel model_;
+};
+
+struct PoseState {
+  Eigen::Matrix3d R;
+  Eigen::Vector3d t;
+};
+
+class PoseToModelProblem {
+ public:
+  PoseToModelProblem(const UnifiedCamera& camera, const std::vector<Eigen::Vector2d>& pixels,
+                     const std::vector<Eigen::Vector3d>& model, const std::vector<int>& indices)
+      : camera_(camera), pixels_(pixels), model_(model), indices_(indices) {}
+
+  double Cost(const PoseState& state) const {
+    double cost = 0.0;
+    for (int j : indices_) {
+      const auto pixel = camera_.Project(state.R * model_[j] + state.t);
+      if (!pixel) return kInfinity;
+      cost += (*pixel - pixels_[j]).squaredNorm();
+    }
+    return cost;
+  }
+
+  std::optional<Eigen::Matrix<double, 6, 1>> SolveStep(const PoseState& state, double damping) const {
+    Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(6, 6);
+    Eigen::Matrix<double, 6, 1> gradient = Eigen::Matrix<double, 6, 1>::Zero();
+    for (int j : indices_) {
+      Eigen::Matrix<double, 2, 3> J_projection;
+      const auto pixel = camera_.Project(state.R * model_[j] + state.t, &J_projection);
+      if (!pixel) return std::nullopt;
+      Eigen::Matrix<double, 2, 6> J;
+      J.leftCols(3) = -J_projection * state.R * Skew(model_[j]);  // R Exp(d) m ~ R m - R [m]x d
+      J.rightCols(3) = J_projection;
+      normal += J.transpose() * J;
+      gradient -= J.transpose() * (*pixel - pixels_[j]);
+    }
+    Damp(&normal, damping);
+    Eigen::Matrix<double, 6, 1> step = normal.ldlt().solve(gradient);
+    if (!step.allFinite()) return std::nullopt;
+    return step;
+  }
+
+  PoseState Apply(const PoseState& state, const Eigen::Matrix<double, 6, 1>& step) const {
+    return {state.R * ExpSO3(step.head<3>()), state.t + step.tail<3>()};
+  }
+  double StepNorm(const Eigen::Matrix<double, 6, 1>& step) const { return step.norm(); }
+  double StateNorm(const PoseState& state) const { return 1.0 + state.t.norm(); }
+
+ private:
+  const UnifiedCamera& camera_;
+  const std::vector<Eigen::Vector2d>& pixels_;
+  const std::vector<Eigen::Vector3d>& model_;
+  const std::vector<int>& indices_;
+};
+
+RefinementSummary Summarize(const internal::LmReport& report) {
+  return {report.iterations, report.initial_cost, report.final_cost};
+}
+
+}  // namespace
+
+Eigen::Vector4d TwoViewResidual(const UnifiedCamera& camera, const Eigen::Matrix3d& R_initial_desired,
+                                const Eigen::Vector3d& t_initial_desired, const Eigen::Vector3d& point_initial,
+                                const Eigen::Vector2d& pixel_initial, const Eigen::Vector2d& pixel_desired) {
+  const auto projected_initial = camera.Project(point_initial);
+  const auto projected_desired = camera.Project(R_initial_desired.transpose() * (point_initial - t_initial_desired));
+  if (!projected_initial || !projected_desired) return Eigen::Vector4d::Constant(kInfinity);
+  Eigen::Vector4d residual;
+  residual << *projected_initial - pixel_initial, *projected_desired - pixel_desired;
+  return residual;
+}
+
+bool TwoViewResidualJacobian(const UnifiedCamera& camera, const Eigen::Matrix3d& R_initial_desired,
+                             const Eigen::Vector3d& t_initial_desired, const Eigen::Vector3d& point_initial,
+                             Eigen::Matrix<double, 4, 9>* jacobian) {
+  const Eigen::Vector3d point_desired = R_initial_desired.transpose() * (point_initial - t_initial_desired);
+  Eigen::Matrix<double, 2, 3> J_initial, J_desired;
+  if (!camera.Project(point_initial, &J_initial) || !camera.Project(point_desired, &J_desired)) return false;
+  jacobian->setZero();
+  jacobian->block<2, 3>(0, 6) = J_initial;
+  // R <- R Exp(delta) gives q <- Exp(-delta) q ~ q + [q]x delta.
+  jacobian->block<2, 3>(2, 0) = J_desired * Skew(point_desired);
+  jacobian->block<2, 3>(2, 3) = -J_desired * R_initial_desired.transpose();
+  jacobian->block<2, 3>(2, 6) = J_desired * R_initial_desired.transpose();
+  return true;
+}
+
+RefinementSummary RefineTwoView(const TwoViewObservations& observations, TranslationModel translation_model,
+                                int max_iterations, TwoViewState* state) {
+  const TwoViewProblem problem(observations, translation_model);
+  return Summarize(internal::MinimizeLevenbergMarquardt(problem, state, max_iterations));
+}
+
+RefinementSummary RefinePoseToModel(const UnifiedCamera& camera, const std::vector<Eigen::Vector2d>& pixels_initial,
+                                    const std::vector<Eigen::Vector3d>& model_desired, const std::vector<int>& indices,
+                                    int max_iterations, Eigen::Matrix3d* R_initial_desired,
+                                    Eigen::Vector3d* t_initial_desired) {
+  const PoseToModelProblem problem(camera, pixels_initial, model_desired, indices);
+  PoseState state{*R_initial_desired, *t_initial_desired};
+  const internal::LmReport report = internal::MinimizeLevenbergMarquardt(problem, &state, max_iterations);
+  *R_initial_desired = state.R;
+  *t_initial_desired = state.t;
+  return Summarize(report);
+}
+
+}  // namespace vsplan

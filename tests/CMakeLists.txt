@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Scenario files and other test data are read from here at run time.
+set(VSPLAN_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# One test program per folder: tests/<folder>/*_test.cc -> vsplan_<folder>_tests.
+function(vsplan_add_test_folder folder)
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc")
+  if(NOT sources)
+    return()
+  endif()
+  set(target vsplan_${folder}_tests)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main vsplan_warnings)
+  target_compile_definitions(${target} PRIVATE
+    VSPLAN_TEST_DATA_DIR="${VSPLAN_TEST_DATA_DIR}"
+    VSPLAN_CLI_PATH="$<TARGET_FILE:vsplan>")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+vsplan_add_test_folder(core vsplan::core opencv_core opencv_calib3d opencv_ccalib)
+vsplan_add_test_folder(api vsplan::api vsplan::core)
+if(TARGET vsplan_api_tests)
+  add_dependencies(vsplan_api_tests vsplan)
+endif()
+
+if(VSPLAN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,243 @@
+// The two-view building blocks against closed forms and ground truth.
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include "vsplan/core/essential.h"
+#include "vsplan/core/homography.h"
+#include "vsplan/core/model_selection.h"
+#include "vsplan/core/ransac.h"
+#include "vsplan/core/rotation.h"
+#include "vsplan/core/rotation_only.h"
+#include "vsplan/core/synthetic_scene.h"
+#include "vsplan/core/two_view_geometry.h"
+#include "vsplan/core/two_view_refinement.h"
+
+namespace vsplan {
+namespace {
+
+// Exact data: only rounding separates the estimate from the truth.
+constexpr double kExactTolerance = 1e-9;
+// Central differences with step h have error O(h^2) ~ 1e-10 relative here.
+constexpr double kJacobianTolerance = 1e-6;
+
+struct TwoViewTruth {
+  RelativePose pose;
+  std::vector<Eigen::Vector3d> points_initial;
+  std::vector<BearingPair> pairs;
+};
+
+TwoViewTruth MakeTruth(int num_points, bool planar, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  TwoViewTruth truth;
+  truth.pose.R_initial_desired = ExpSO3(Eigen::Vector3d(0.1, -0.35, 0.2));
+  truth.pose.t_initial_desired = Eigen::Vector3d(0.4, -0.1, 0.15);
+  for (int j = 0; j < num_points; ++j) {
+    Eigen::Vector3d p(u(rng), u(rng), 1.5 + u(rng));
+    if (planar) p.z() = 1.5 + 0.4 * p.x() - 0.2 * p.y();  // the plane z = 1.5 + 0.4 x - 0.2 y
+    truth.points_initial.push_back(p);
+    const Eigen::Vector3d q = truth.pose.R_initial_desired.transpose() * (p - truth.pose.t_initial_desired);
+    truth.pairs.push_back({p.normalized(), q.normalized(), 500.0, 500.0});
+  }
+  return truth;
+}
+
+std::vector<int> AllIndices(int n) {
+  std::vector<int> indices(n);
+  for (int i = 0; i < n; ++i) indices[i] = i;
+  return indices;
+}
+
+double MatrixDistanceUpToScale(Eigen::Matrix3d a, Eigen::Matrix3d b) {
+  a /= a.norm();
+  b /= b.norm();
+  return std::min((a - b).norm(), (a + b).norm());
+}
+
+TEST(Essential, EightPointOnExactDataIsTheTrueEssentialMatrix) {
+  const TwoViewTruth truth = MakeTruth(20, false, 1);
+  std::vector<Eigen::Vector3d> bi, bd;
+  for (const auto& pair : truth.pairs) {
+    bi.push_back(pair.initial);
+    bd.push_back(pair.desired);
+  }
+  const auto E = EightPointEssential(truth.pairs, AllIndices(20), VirtualPlaneConditioning(bi),
+                                     VirtualPlaneConditioning(bd));
+  ASSERT_GE(E.size(), 1u);  // the eight-point answer first, then the det = 0 roots of the pencil
+  const Eigen::Matrix3d E_true = Skew(truth.pose.t_initial_desired) * truth.pose.R_initial_desired;
+  EXPECT_LT(MatrixDistanceUpToScale(E[0], E_true), kExactTolerance);
+  for (const auto& pair : truth.pairs) EXPECT_LT(EssentialSampsonErrorPx(E[0], pair), 1e-8);
+  bool found = false;
+  for (const RelativePose& candidate : DecomposeEssential(E[0])) {
+    found = found || (RotationErrorDeg(candidate.R_initial_desired, truth.pose.R_initial_desired) < 1e-7 &&
+                      DirectionErrorDeg(candidate.t_initial_desired, truth.pose.t_initial_desired) < 1e-7);
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(Essential, PencilRootsRecoverTheTruthWhenTheEightPointAnswerIsAmbiguous) {
+  // Seven exact correspondences leave a two-dimensional null space: the
+  // eight-point answer is arbitrary, but one det = 0 root is the truth.
+  const TwoViewTruth truth = MakeTruth(8, false, 7);
+  std::vector<int> indices = AllIndices(7);
+  indices.push_back(0);  // eight rows, rank 7
+  const auto candidates =
+      EightPointEssential(truth.pairs, indices, Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity());
+  const Eigen::Matrix3d E_true = Skew(truth.pose.t_initial_desired) * truth.pose.R_initial_desired;
+  double best = std::numeric_limits<double>::infinity();
+  for (const Eigen::Matrix3d& E : candidates) best = std::min(best, MatrixDistanceUpToScale(E, E_true));
+  EXPECT_LT(best, 1e-8);
+}
+
+TEST(Essential, SampsonErrorIsTheDistanceForASmallDisplacement) {
+  // Move one bearing perpendicular to its epipolar plane by a known angle:
+  // the Sampson error (in px at 500 px/rad, only that view moving) is the
+  // displacement times the share of its gradient.
+  const TwoViewTruth truth = MakeTruth(8, false, 2);
+  const Eigen::Matrix3d E = Skew(truth.pose.t_initial_desired) * truth.pose.R_initial_desired;
+  BearingPair pair = truth.pairs[0];
+  const Eigen::Vector3d normal = (E * pair.desired).normalized();  // normal of the epipolar plane in view 1
+  const double angle = 1e-5;
+  pair.initial = (pair.initial + angle * (normal - normal.dot(pair.initial) * pair.initial).normalized()).normalized();
+  const double e = EssentialSampsonErrorPx(E, pair);
+  EXPECT_GT(e, 0.0);
+  EXPECT_LT(e, angle * 500.0 * 1.0001);  // never more than the displacement itself
+}
+
+TEST(Homography, DltOfAPlaneIsRPlusTnOverD) {
+  const TwoViewTruth truth = MakeTruth(12, true, 3);
+  // Plane z = 1.5 + 0.4x - 0.2y in the initial frame: n_i^T p = d_i with n_i ~ (-0.4, 0.2, 1).
+  const Eigen::Vector3d n_initial = Eigen::Vector3d(-0.4, 0.2, 1.0).normalized();
+  const double d_initial = 1.5 * n_initial.z();
+  const Eigen::Matrix3d& R = truth.pose.R_initial_desired;
+  const Eigen::Vector3d& t = truth.pose.t_initial_desired;
+  const Eigen::Vector3d n_desired = R.transpose() * n_initial;
+  const double d_desired = d_initial - n_initial.dot(t);
+  const Eigen::Matrix3d H_true = R + t * n_desired.transpose() / d_desired;
+  const auto H = DltHomography(truth.pairs, AllIndices(12), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity());
+  ASSERT_EQ(H.size(), 1u);
+  EXPECT_LT((H[0] - H_true).norm(), kExactTolerance * 100);  // scale and sign fixed by the normalization
+  bool found = false;
+  for (const PlanarPose& candidate : DecomposeHomography(H[0])) {
+    found = found || (RotationErrorDeg(candidate.pose.R_initial_desired, R) < 1e-6 &&
+                      DirectionErrorDeg(candidate.pose.t_initial_desired, t) < 1e-6 &&
+                      (candidate.normal_desired - n_desired).norm() < 1e-8);
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(RotationOnly, KabschRecoversTheRotationAndTheErrorIsAnAngle) {
+  TwoViewTruth truth = MakeTruth(6, false, 4);
+  for (auto& pair : truth.pairs) pair.initial = truth.pose.R_initial_desired * pair.desired;
+  const Eigen::Matrix3d R = FitRotation(truth.pairs, AllIndices(6));
+  EXPECT_LT(RotationErrorDeg(R, truth.pose.R_initial_desired), 1e-10);
+  BearingPair moved = truth.pairs[0];
+  moved.initial = ExpSO3(1e-4 * TangentBasis(moved.initial).col(0)) * moved.initial;
+  EXPECT_NEAR(RotationTransferErrorPx(R, moved), 1e-4 * 500.0 / std::sqrt(2.0), 1e-9);
+}
+
+TEST(Triangulation, MidpointOfExactRaysIsThePoint) {
+  const TwoViewTruth truth = MakeTruth(10, false, 5);
+  for (size_t j = 0; j < truth.pairs.size(); ++j) {
+    const Triangulation tri = TriangulateMidpoint(truth.pose, truth.pairs[j]);
+    EXPECT_LT((tri.point_initial - truth.points_initial[j]).norm(), 1e-12);
+    EXPECT_NEAR(tri.depth_initial, truth.points_initial[j].norm(), 1e-12);
+  }
+}
+
+TEST(Ransac, FindsALineAmongOutliersAndIsDeterministic) {
+  // Model: a 2-D line y = a x + b; 60 % inliers on y = 2x - 1.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> x(-10, 10), noise(-0.05, 0.05);
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i < 100; ++i) {
+    const double xi = x(rng);
+    points.emplace_back(xi, i % 5 < 3 ? 2 * xi - 1 + noise(rng) : x(rng) * 3);
+  }
+  const auto solve = [&](const std::vector<int>& s) {
+    Eigen::MatrixXd A(s.size(), 2);
+    Eigen::VectorXd y(s.size());
+    for (size_t k = 0; k < s.size(); ++k) {
+      A.row(k) << points[s[k]].x(), 1.0;
+      y(k) = points[s[k]].y();
+    }
+    return std::vector<Eigen::Vector2d>{A.colPivHouseholderQr().solve(y)};
+  };
+  const auto residual = [&](const Eigen::Vector2d& line, int i) {
+    return std::abs(line(0) * points[i].x() + line(1) - points[i].y());
+  };
+  const RansacOptions options{0.2, 0.999, 1000, 99};
+  const auto a = Ransac<Eigen::Vector2d>(100, 2, solve, residual, options);
+  const auto b = Ransac<Eigen::Vector2d>(100, 2, solve, residual, options);
+  ASSERT_TRUE(a && b);
+  EXPECT_NEAR(a->model(0), 2.0, 0.01);
+  EXPECT_NEAR(a->model(1), -1.0, 0.03);
+  EXPECT_GE(a->num_inliers, 60);
+  EXPECT_EQ(a->model, b->model);
+  EXPECT_EQ(a->inliers, b->inliers);
+}
+
+TEST(Ransac, IterationCountIsTheClosedFormAndNeverOverflows) {
+  // log(1 - 0.99) / log(1 - 0.5^2) = 16.008 -> 17.
+  EXPECT_EQ(RansacIterationsNeeded(0.5, 2, 0.99), 17);
+  EXPECT_EQ(RansacIterationsNeeded(1.0, 8, 0.99), 1);
+  EXPECT_EQ(RansacIterationsNeeded(0.04, 8, 0.999), std::numeric_limits<int>::max());
+  EXPECT_GT(RansacIterationsNeeded(0.1, 8, 0.999), 0);
+}
+
+TEST(ModelSelection, GricIsTorrsFormula) {
+  // Two residuals of 1 px and 10 px at sigma = 1 for a homography (d = 2, k = 8):
+  // min(1, 4) + min(100, 4) + ln(4) * 2 * 2 + ln(8) * 8.
+  const double expected = 1.0 + 4.0 + std::log(4.0) * 4.0 + std::log(8.0) * 8.0;
+  EXPECT_NEAR(Gric({1.0, 10.0}, 1.0, kGricHomography), expected, 1e-12);
+}
+
+TEST(Refinement, ResidualJacobianMatchesCentralDifferences) {
+  for (const double xi : {0.0, 0.9, 1.3}) {
+    const UnifiedCamera camera(CameraIntrinsics{400, 410, 320, 240, 1.5, xi, 640, 480, 0});
+    const Eigen::Matrix3d R = ExpSO3(Eigen::Vector3d(0.2, -0.3, 0.1));
+    const Eigen::Vector3d t(0.3, -0.1, 0.05), h(0.1, -0.2, 1.3);
+    const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
+    Eigen::Matrix<double, 4, 9> J;
+    ASSERT_TRUE(TwoViewResidualJacobian(camera, R, t, h, &J));
+    const double step = 1e-6;
+    for (int k = 0; k < 9; ++k) {
+      Eigen::Matrix<double, 9, 1> delta = Eigen::Matrix<double, 9, 1>::Zero();
+      delta(k) = step;
+      const auto at = [&](double sign) {
+        const Eigen::Matrix<double, 9, 1> d = sign * delta;
+        return TwoViewResidual(camera, R * ExpSO3(d.head<3>()), t + d.segment<3>(3), h + d.tail<3>(), zero, zero);
+      };
+      const Eigen::Vector4d numeric = (at(1.0) - at(-1.0)) / (2 * step);
+      EXPECT_LT((numeric - J.col(k)).norm(), kJacobianTolerance * std::max(1.0, J.col(k).norm()))
+          << "xi " << xi << " column " << k;
+    }
+  }
+}
+
+TEST(Refinement, PoseToModelConvergesToTheTruthFromAPerturbedStart) {
+  const UnifiedCamera camera(CameraIntrinsics{300, 300, 320, 240, 0, 1.1, 640, 480, 0});
+  const TwoViewTruth truth = MakeTruth(9, false, 6);
+  std::vector<Eigen::Vector3d> model;
+  std::vector<Eigen::Vector2d> pixels;
+  for (const Eigen::Vector3d& p : truth.points_initial) {
+    model.push_back(truth.pose.R_initial_desired.transpose() * (p - truth.pose.t_initial_desired));
+    pixels.push_back(*camera.Project(p));
+  }
+  Eigen::Matrix3d R = truth.pose.R_initial_desired * ExpSO3(Eigen::Vector3d(0.03, -0.02, 0.04));
+  Eigen::Vector3d t = truth.pose.t_initial_desired + Eigen::Vector3d(0.02, 0.01, -0.03);
+  const RefinementSummary summary = RefinePoseToModel(camera, pixels, model, AllIndices(9), 50, &R, &t);
+  EXPECT_LT(summary.final_cost_px2, 1e-18);
+  EXPECT_LT(summary.final_cost_px2, summary.initial_cost_px2);
+  EXPECT_LT(RotationErrorDeg(R, truth.pose.R_initial_desired), 1e-8);
+  EXPECT_LT((t - truth.pose.t_initial_desired).norm(), 1e-10);
+}
+
+}  // namespace
+}  // namespace vsplan
