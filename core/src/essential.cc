@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include <Eigen/Dense>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
 
 namespace vsplan {
 
@@ -96,6 +98,31 @@ std::vector<Eigen::Matrix3d> EightPointEssential(const std::vector<BearingPair>&
   const double c3 = (d2 - 2.0 * d1 + d0 - 2.0 * c2) / 6.0;
   const double c1 = d1 - d0 - c2 - c3;
   for (double x : RealRootsOfCubic(c3, c2, c1, c0)) candidates.push_back(decondition(F1 + x * F2));
+  return candidates;
+}
+
+std::vector<Eigen::Matrix3d> FivePointEssentialOpenCv(const std::vector<BearingPair>& pairs, double threshold_px) {
+  constexpr double kMinZ = 1e-3;
+  std::vector<cv::Point2d> initial, desired;
+  double pixels_per_radian = 0.0;
+  for (const BearingPair& pair : pairs) {
+    if (pair.initial.z() <= kMinZ || pair.desired.z() <= kMinZ) continue;
+    initial.emplace_back(pair.initial.x() / pair.initial.z(), pair.initial.y() / pair.initial.z());
+    desired.emplace_back(pair.desired.x() / pair.desired.z(), pair.desired.y() / pair.desired.z());
+    pixels_per_radian += 0.5 * (pair.pixels_per_radian_initial + pair.pixels_per_radian_desired);
+  }
+  if (initial.size() < 5) return {};
+  pixels_per_radian /= static_cast<double>(initial.size());
+  // OpenCV's E maps its first points to its second: p2^T E p1 = 0. With the
+  // desired points first, E is ours: f_initial^T E f_desired = 0.
+  const cv::Mat E = cv::findEssentialMat(desired, initial, cv::Mat::eye(3, 3, CV_64F), cv::RANSAC, 0.999,
+                                         threshold_px / pixels_per_radian);
+  std::vector<Eigen::Matrix3d> candidates;
+  for (int block = 0; block + 3 <= E.rows; block += 3) {
+    Eigen::Matrix3d candidate;
+    cv::cv2eigen(E.rowRange(block, block + 3), candidate);
+    if (candidate.allFinite()) candidates.push_back(candidate);
+  }
   return candidates;
 }
 

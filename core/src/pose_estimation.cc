@@ -44,6 +44,8 @@ constexpr double kMinInFrontShare = 0.5;
 // A model must explain at least this share of the correspondences: random
 // matches fit a minimal sample and a few more, never half of them.
 constexpr double kMinInlierShare = 0.5;
+// Refinement starts beyond the best hypothesis of the chosen model.
+constexpr int kMaxExtraStarts = 3;
 // A target model is planar when its thinnest extent is below this share of its widest.
 constexpr double kPlanarModelTolerance = 1e-3;
 
@@ -105,11 +107,15 @@ std::optional<Error> ValidateTargetModel(const std::vector<Eigen::Vector3d>& mod
 // ---------------------------------------------------------------- two views
 
 struct ModelFit {
-  EstimationMethod method;
-  Eigen::Matrix3d matrix;  // E, H or R
+  EstimationMethod method = EstimationMethod::kEssential;
+  Eigen::Matrix3d matrix = Eigen::Matrix3d::Identity();  // E, H or R
   std::vector<bool> inliers;
   int num_inliers = 0;
   double gric = std::numeric_limits<double>::infinity();
+  double msac = std::numeric_limits<double>::infinity();  // sum of min(r^2, threshold^2), px^2
+  // Other usable hypotheses of the same model, best first: the refinement
+  // starts from each and keeps the best (weak geometry has local minima).
+  std::vector<ModelFit> runners_up;
 };
 
 struct LinearEstimate {
@@ -128,31 +134,59 @@ std::vector<int> InlierIndices(const std::vector<bool>& inliers) {
   return indices;
 }
 
-RansacOptions ToRansacOptions(const EstimationOptions& options) {
-  return {options.ransac_threshold_px, options.ransac_confidence, options.ransac_max_iterations,
-          options.ransac_seed};
+RansacOptions ToRansacOptions(const EstimationOptions& options, double threshold_px) {
+  return {threshold_px, options.ransac_confidence, options.ransac_max_iterations, options.ransac_seed};
 }
 
-// RANSAC, then a least-squares refit on the inliers, then GRIC on all points.
+// The linear two-view models are judged with a looser threshold than the
+// refined one: on weak geometry (nine points, a narrow target, a few percent
+// of focal error) the eight-point residuals of true inliers reach several
+// pixels. The refinement then revises the inliers at the strict threshold.
+constexpr double kLinearThresholdFactor = 2.5;
+double LinearThresholdPx(const EstimationOptions& options) {
+  return kLinearThresholdFactor * options.ransac_threshold_px;
+}
+
+// RANSAC (with its local least-squares refits), then the hypotheses of
+// another solver, if any, compete on the same MSAC score; GRIC on all points.
 template <class Fit, class Residual>
 std::optional<ModelFit> FitModel(EstimationMethod method, int sample_size, GricModel gric_model,
                                  const std::vector<BearingPair>& pairs, const Fit& fit, const Residual& residual,
-                                 const EstimationOptions& options) {
+                                 const EstimationOptions& options,
+                                 const std::vector<Eigen::Matrix3d>& other_hypotheses = {}) {
   const int n = static_cast<int>(pairs.size());
-  const auto ransac = Ransac<Eigen::Matrix3d>(n, sample_size, fit, residual, ToRansacOptions(options));
+  const double threshold = LinearThresholdPx(options);
+  const auto ransac = Ransac<Eigen::Matrix3d>(n, sample_size, fit, residual, ToRansacOptions(options, threshold));
   if (!ransac) return std::nullopt;
   const auto evaluate = [&](const Eigen::Matrix3d& matrix) {
-    ModelFit candidate{method, matrix, std::vector<bool>(n, false), 0};
+    ModelFit candidate;
+    candidate.method = method;
+    candidate.matrix = matrix;
+    candidate.inliers.assign(n, false);
     std::vector<double> residuals(n);
+    candidate.msac = 0.0;
     for (int i = 0; i < n; ++i) {
       residuals[i] = residual(matrix, i);
-      candidate.inliers[i] = residuals[i] < options.ransac_threshold_px;
+      candidate.inliers[i] = residuals[i] < threshold;
       candidate.num_inliers += candidate.inliers[i] ? 1 : 0;
+      candidate.msac += candidate.inliers[i] ? residuals[i] * residuals[i] : threshold * threshold;
     }
     candidate.gric = Gric(residuals, options.expected_noise_px, gric_model);
     return candidate;
   };
-  return evaluate(ransac->model);
+  std::vector<ModelFit> ranked = {evaluate(ransac->model)};
+  for (const Eigen::Matrix3d& hypothesis : other_hypotheses) ranked.push_back(evaluate(hypothesis));
+  std::stable_sort(ranked.begin(), ranked.end(), [](const ModelFit& a, const ModelFit& b) { return a.msac < b.msac; });
+  ModelFit best = ranked.front();
+  for (size_t k = 1; k < ranked.size() && static_cast<int>(best.runners_up.size()) < kMaxExtraStarts; ++k) {
+    const Eigen::Matrix3d& M = ranked[k].matrix;
+    const bool distinct = std::min((M / M.norm() - best.matrix / best.matrix.norm()).norm(),
+                                   (M / M.norm() + best.matrix / best.matrix.norm()).norm()) > 1e-6;
+    if (distinct && ranked[k].num_inliers >= std::max<double>(sample_size, kMinInlierShare * n)) {
+      best.runners_up.push_back(ranked[k]);
+    }
+  }
+  return best;
 }
 
 struct Conditioning {
@@ -168,7 +202,7 @@ std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, cons
   };
   const auto residual = [&](const Eigen::Matrix3d& E, int i) { return EssentialSampsonErrorPx(E, pairs[i]); };
   return FitModel(EstimationMethod::kEssential, kMinCorrespondencesEssential, kGricEssential, pairs, fit, residual,
-                  options);
+                  options, FivePointEssentialOpenCv(pairs, LinearThresholdPx(options)));
 }
 
 std::optional<ModelFit> FitPlane(const std::vector<BearingPair>& pairs, const Conditioning& c,
@@ -348,11 +382,10 @@ Result<LinearEstimate> LinearFromFit(const ModelFit& fit, const std::vector<Bear
 }
 
 // Fewer than 8 correspondences: only a plane or a rotation can be fitted, and
-// every point must agree with it within twice the inlier threshold (a
-// non-planar scene leaves tens of pixels of parallax).
+// every point must agree with it within the linear threshold (a non-planar
+// scene leaves tens of pixels of parallax).
 bool ExplainsAll(const std::vector<ModelFit>& fits, const std::vector<BearingPair>& pairs,
                  const EstimationOptions& options) {
-  constexpr double kSmallSetToleranceFactor = 2.0;
   for (const ModelFit& fit : fits) {
     const Eigen::Matrix3d& M = fit.matrix;
     const Eigen::Matrix3d M_inverse = M.inverse();
@@ -361,7 +394,7 @@ bool ExplainsAll(const std::vector<ModelFit>& fits, const std::vector<BearingPai
       const double residual = fit.method == EstimationMethod::kHomography
                                   ? HomographyTransferErrorPx(M, M_inverse, pairs[i])
                                   : RotationTransferErrorPx(M, pairs[i]);
-      all = residual < kSmallSetToleranceFactor * options.ransac_threshold_px;
+      all = residual < LinearThresholdPx(options);
     }
     if (all) return true;
   }
@@ -427,10 +460,11 @@ std::vector<bool> ReclassifyInliers(const UnifiedCamera& camera, const Estimatio
 // changes: a poor linear estimate from weak geometry rejects good points,
 // which the refined model takes back. Returns the total LM iterations.
 int RefineAndReclassify(const UnifiedCamera& camera, const EstimationProblem& problem,
-                        const std::vector<BearingPair>& pairs, bool has_depth, const EstimationOptions& options,
+                        const std::vector<BearingPair>& pairs, TranslationModel model,
+                        const EstimationOptions& options,
                         TwoViewState* state, std::vector<bool>* inliers) {
   constexpr int kMaxRounds = 3;
-  const TranslationModel model = has_depth ? TranslationModel::kUnitNorm : TranslationModel::kZero;
+  const bool has_depth = model != TranslationModel::kZero;
   int iterations = 0;
   for (int round = 0; round < kMaxRounds; ++round) {
     const TwoViewObservations observations{&camera, &problem.pixels_initial, &problem.pixels_desired,
@@ -456,33 +490,141 @@ struct TwoViewCandidate {
   TwoViewState state;
   std::vector<bool> inliers;
   int refinement_iterations = 0;
-  double gric = std::numeric_limits<double>::infinity();
+  TwoViewState start;                // the linear estimate the refinement started from
+  std::vector<double> residuals_px;  // per correspondence: the 4-D reprojection residual norm
+  double msac = 0.0;                 // sum of min(r^2, threshold^2) over all correspondences, px^2
 };
 
+GricModel GricModelOf(EstimationMethod method) {
+  switch (method) {
+    case EstimationMethod::kPureRotation: return kGricRotation;
+    case EstimationMethod::kHomography: return kGricHomography;
+    default: return kGricEssential;
+  }
+}
+
+TranslationModel RefinementModel(EstimationMethod method) {
+  switch (method) {
+    case EstimationMethod::kPureRotation: return TranslationModel::kZero;
+    case EstimationMethod::kHomography: return TranslationModel::kPlanar;
+    default: return TranslationModel::kUnitNorm;
+  }
+}
+
+// The plane w^T p = 1 (initial frame) nearest to the inlier points in least
+// squares. Precondition: the plane does not pass through the initial camera
+// centre (it is seen, so it does not).
+Eigen::Vector3d FitPlaneThroughOrigin(const std::vector<Eigen::Vector3d>& points, const std::vector<bool>& inliers) {
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!inliers[i]) continue;
+    normal += points[i] * points[i].transpose();
+    rhs += points[i];
+  }
+  return normal.ldlt().solve(rhs);
+}
+
+TwoViewCandidate RefineFrom(const UnifiedCamera& camera, const EstimationProblem& problem,
+                            const std::vector<BearingPair>& pairs, const ModelFit& fit,
+                            const LinearEstimate* linear, const EstimationOptions& options) {
+  TwoViewCandidate candidate;
+  candidate.fit = fit;
+  candidate.linear = *linear;
+  candidate.inliers = linear->inliers;
+  candidate.state = {linear->pose.R_initial_desired, linear->pose.t_initial_desired, linear->points_initial};
+  const TranslationModel model = RefinementModel(fit.method);
+  if (model == TranslationModel::kPlanar) {
+    candidate.state.plane_initial = FitPlaneThroughOrigin(candidate.state.points_initial, candidate.inliers);
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      if (candidate.inliers[i]) candidate.state.points_initial[i] = pairs[i].initial / candidate.state.plane_initial.dot(pairs[i].initial);
+    }
+  }
+  candidate.start = candidate.state;
+  if (options.refine) {
+    candidate.refinement_iterations =
+        RefineAndReclassify(camera, problem, pairs, model, options, &candidate.state, &candidate.inliers);
+  }
+  // The reprojection residuals are the distances to the fitted model in the
+  // joint image space, what GRIC weighs.
+  candidate.residuals_px.resize(pairs.size());
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    candidate.residuals_px[i] =
+        TwoViewResidual(camera, candidate.state.R_initial_desired, candidate.state.t_initial_desired,
+                        candidate.state.points_initial[i], problem.pixels_initial[i], problem.pixels_desired[i])
+            .norm();
+  }
+  const double threshold_squared = options.ransac_threshold_px * options.ransac_threshold_px;
+  for (double r : candidate.residuals_px) candidate.msac += std::min(r * r, threshold_squared);
+  return candidate;
+}
+
+// The linear starts of a fit: each usable hypothesis decomposed by
+// cheirality, and for a plane both decompositions that survive it.
+std::vector<LinearEstimate> LinearStarts(const ModelFit& fit, const std::vector<BearingPair>& pairs,
+                                         std::optional<Error>* first_error) {
+  std::vector<ModelFit> hypotheses = {fit};
+  hypotheses.insert(hypotheses.end(), fit.runners_up.begin(), fit.runners_up.end());
+  std::vector<LinearEstimate> starts;
+  for (const ModelFit& hypothesis : hypotheses) {
+    Result<LinearEstimate> linear = LinearFromFit(hypothesis, pairs);
+    if (!linear) {
+      if (!*first_error) *first_error = linear.error();
+      continue;
+    }
+    starts.push_back(*linear);
+    if (!linear->alternative) continue;
+    LinearEstimate other = *linear;
+    other.pose = *linear->alternative;
+    other.alternative = linear->pose;
+    other.inliers = CountInFront(other.pose, pairs, hypothesis.inliers).kept;
+    other.points_initial = TriangulateAll(other.pose, pairs);
+    starts.push_back(std::move(other));
+  }
+  return starts;
+}
+
+// Refines every start and keeps the lowest MSAC cost; for a plane the other
+// refined decomposition becomes the reported alternative.
 Result<TwoViewCandidate> BuildCandidate(const UnifiedCamera& camera, const EstimationProblem& problem,
                                         const std::vector<BearingPair>& pairs, const ModelFit& fit,
                                         const EstimationOptions& options) {
-  Result<LinearEstimate> linear = LinearFromFit(fit, pairs);
-  if (!linear) return linear.error();
-  TwoViewCandidate candidate{fit, *linear, {}, linear->inliers};
-  candidate.state = {linear->pose.R_initial_desired, linear->pose.t_initial_desired, linear->points_initial};
-  const bool has_depth = fit.method != EstimationMethod::kPureRotation;
-  if (options.refine) {
-    candidate.refinement_iterations =
-        RefineAndReclassify(camera, problem, pairs, has_depth, options, &candidate.state, &candidate.inliers);
+  std::optional<Error> first_error;
+  const std::vector<LinearEstimate> starts = LinearStarts(fit, pairs, &first_error);
+  if (starts.empty()) return *first_error;
+  std::vector<TwoViewCandidate> refined;
+  for (const LinearEstimate& start : starts) refined.push_back(RefineFrom(camera, problem, pairs, fit, &start, options));
+  size_t best = 0;
+  for (size_t k = 1; k < refined.size(); ++k) {
+    if (refined[k].msac < refined[best].msac) best = k;
   }
-  // GRIC on the reprojection residuals, the distances to the fitted model in
-  // the joint image space: a refined structure (d = 3, k = 5, whether the
-  // homography or the essential matrix started it) against a pure rotation.
-  std::vector<double> residuals(pairs.size());
-  for (size_t i = 0; i < pairs.size(); ++i) {
-    residuals[i] = TwoViewResidual(camera, candidate.state.R_initial_desired, candidate.state.t_initial_desired,
-                                   candidate.state.points_initial[i], problem.pixels_initial[i],
-                                   problem.pixels_desired[i])
-                       .norm();
+  TwoViewCandidate chosen = std::move(refined[best]);
+  if (chosen.linear.alternative) {
+    for (size_t k = 0; k < refined.size(); ++k) {
+      const bool is_other = k != best && (refined[k].linear.pose.R_initial_desired -
+                                          chosen.linear.alternative->R_initial_desired).norm() < 1e-12;
+      if (is_other) chosen.linear.alternative = RelativePose{refined[k].state.R_initial_desired, refined[k].state.t_initial_desired};
+    }
   }
-  candidate.gric = Gric(residuals, options.expected_noise_px, has_depth ? kGricEssential : kGricRotation);
-  return candidate;
+  return chosen;
+}
+
+// The pixel noise for GRIC between structure and rotation, estimated from the
+// refined structure (the most general model, Torr 1998 §4): its inlier
+// residuals have 4n - (5 + 3n) = n - 5 degrees of freedom. With too few
+// points to estimate it, the noise the options assume.
+double NoiseSigmaPx(const TwoViewCandidate& structure, const EstimationOptions& options) {
+  constexpr int kMinPointsForNoiseEstimate = 8;
+  constexpr double kMinSigmaPx = 0.01;  // noise-free data: keep the criterion finite
+  double sum_squared = 0.0;
+  int n = 0;
+  for (size_t i = 0; i < structure.inliers.size(); ++i) {
+    if (!structure.inliers[i]) continue;
+    sum_squared += structure.residuals_px[i] * structure.residuals_px[i];
+    ++n;
+  }
+  if (n < kMinPointsForNoiseEstimate) return options.expected_noise_px;
+  return std::max(std::sqrt(sum_squared / (n - 5)), kMinSigmaPx);
 }
 
 RelativePoseEstimate ToEstimate(const UnifiedCamera& camera, const EstimationProblem& problem,
@@ -498,9 +640,9 @@ RelativePoseEstimate ToEstimate(const UnifiedCamera& camera, const EstimationPro
   estimate.refinement_iterations = candidate.refinement_iterations;
   FillInliers(candidate.inliers, &estimate);
   const std::vector<int> indices = InlierIndices(candidate.inliers);
-  const LinearEstimate& linear = candidate.linear;
-  const Rms linear_rms = ReprojectionRms(camera, problem, linear.pose.R_initial_desired,
-                                         linear.pose.t_initial_desired, linear.points_initial, indices);
+  const TwoViewState& start = candidate.start;
+  const Rms linear_rms = ReprojectionRms(camera, problem, start.R_initial_desired, start.t_initial_desired,
+                                         start.points_initial, indices);
   estimate.linear_rms_initial_px = linear_rms.initial;
   estimate.linear_rms_desired_px = linear_rms.desired;
   TwoViewState& state = candidate.state;
@@ -521,9 +663,8 @@ RelativePoseEstimate ToEstimate(const UnifiedCamera& camera, const EstimationPro
   return estimate;
 }
 
-// Model selection in two stages: RANSAC fits of the essential matrix, the
-// homography and the pure rotation; then each usable fit is refined, and
-// Torr's GRIC on the refined residuals chooses. Comparing after refinement
+// Model selection: RANSAC fits of the essential matrix, the homography and
+// the pure rotation, then the choice below. Comparing after refinement
 // matters: on weak geometry (nine points, a narrow target) the linear
 // eight-point residuals are pixels, the refined ones the noise.
 Result<RelativePoseEstimate> EstimateFromTwoViews(const UnifiedCamera& camera, const EstimationProblem& problem,
@@ -551,18 +692,38 @@ Result<RelativePoseEstimate> EstimateFromTwoViews(const UnifiedCamera& camera, c
                      "no model (essential: 8, homography: 4, rotation: 4) kept enough inliers among " +
                          std::to_string(n) + " correspondences");
   }
-  std::optional<TwoViewCandidate> best;
+  // Every usable model is refined (Torr's GRIC wants maximum-likelihood
+  // residuals: the linear eight-point ones on weak geometry are pixels where
+  // the refined ones are the noise), then GRIC chooses among the general
+  // structure (d = 3, k = 5), the plane (d = 2, k = 8; a plane is a critical
+  // surface of the general model) and the pure rotation (d = 2, k = 3), with
+  // the noise estimated from the refined general structure.
+  std::vector<TwoViewCandidate> candidates;
   std::optional<Error> first_error;
+  const TwoViewCandidate* general = nullptr;
   for (const ModelFit& fit : fits) {
     Result<TwoViewCandidate> candidate = BuildCandidate(camera, problem, pairs, fit, options);
     if (!candidate) {
       if (!first_error) first_error = candidate.error();
       continue;
     }
-    if (!best || candidate->gric < best->gric) best = std::move(candidate.value());
+    candidates.push_back(std::move(candidate.value()));
   }
-  if (!best) return *first_error;
-  return ToEstimate(camera, problem, std::move(*best));
+  if (candidates.empty()) return *first_error;
+  for (const TwoViewCandidate& candidate : candidates) {
+    if (candidate.fit.method == EstimationMethod::kEssential) general = &candidate;
+  }
+  const double sigma = general ? NoiseSigmaPx(*general, options) : options.expected_noise_px;
+  size_t best = 0;
+  double best_gric = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    const double gric = Gric(candidates[k].residuals_px, sigma, GricModelOf(candidates[k].fit.method));
+    if (gric < best_gric) {
+      best_gric = gric;
+      best = k;
+    }
+  }
+  return ToEstimate(camera, problem, std::move(candidates[best]));
 }
 
 // ---------------------------------------------------------------- known target
@@ -594,7 +755,8 @@ Result<RelativePoseEstimate> EstimateFromTargetModel(const UnifiedCamera& camera
     return PnpReprojectionErrorPx(camera, pose, model[liftable[k]], problem.pixels_initial[liftable[k]]);
   };
   const auto ransac =
-      Ransac<RelativePose>(static_cast<int>(liftable.size()), 3, solve, residual, ToRansacOptions(options));
+      Ransac<RelativePose>(static_cast<int>(liftable.size()), 3, solve, residual,
+                           ToRansacOptions(options, options.ransac_threshold_px));
   std::vector<int> inlier_indices;
   if (ransac) {
     for (size_t k = 0; k < liftable.size(); ++k) {

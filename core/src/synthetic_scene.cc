@@ -1,7 +1,5 @@
 #include "vsplan/core/synthetic_scene.h"
 
-#include <Eigen/Geometry>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,7 +8,12 @@
 #include <random>
 #include <string>
 
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
 #include "vsplan/core/result.h"
+#include "vsplan/core/rotation_only.h"
+#include "vsplan/core/two_view_geometry.h"
 
 namespace vsplan {
 namespace {
@@ -178,7 +181,7 @@ double HalfFieldOfView(const UnifiedCamera& camera) {
 // normal is within 40 degrees of the optical axis. The box is 0.3 D deep; its
 // lateral half-extent is max(0.15, U(0.35, 0.6) tan(min(fov / 2, 45 deg))) D,
 // so that the target covers a good part of the image of a wide camera too
-// (a fixed 0.3 D covers ~5 % of the width of a 160-degree fisheye), and never
+// (a fixed 0.3 D covers ~10 % of the width of a 160-degree fisheye), and never
 // less than the 0.3 D of a narrow one.
 TargetDraw RandomTarget(std::mt19937_64& rng, int num_points, bool planar,
                         double half_field_of_view) {
@@ -229,7 +232,8 @@ struct PoseDraw {
 // random direction, rolled by up to 60 degrees and perturbed by up to 5
 // degrees in pitch and yaw; or (pure rotation) t = 0 and a rotation of up to
 // 60 degrees about a random axis.
-PoseDraw RandomDesiredPose(std::mt19937_64& rng, const TargetDraw& target, bool pure_rotation) {
+PoseDraw RandomDesiredPose(std::mt19937_64& rng, const TargetDraw& target, bool pure_rotation,
+                           const RandomSceneOptions& options) {
   PoseDraw pose;
   if (pure_rotation) {
     pose.pure_rotation = true;
@@ -238,7 +242,7 @@ PoseDraw RandomDesiredPose(std::mt19937_64& rng, const TargetDraw& target, bool 
     pose.t_initial_desired_m.setZero();
     return pose;
   }
-  const double baseline = Uniform(rng, 0.1, 0.6) * target.distance;
+  const double baseline = Uniform(rng, options.min_baseline_ratio, options.max_baseline_ratio) * target.distance;
   pose.t_initial_desired_m = baseline * RandomUnitVector(rng);
   // The centre is at depth D and |t| <= 0.6 D, so `forward` has z >= 0.4 D:
   // never parallel to e_y.
@@ -305,6 +309,27 @@ bool WellConditioned(const TargetDraw& target, const PoseDraw& pose) {
   return max_z - min_z >= kMinDepthSpreadRatio * target.distance;
 }
 
+// A translating scene must be told from a pure rotation: the best rotation
+// explaining the true bearings leaves an RMS transfer error of at least
+// kMinParallaxPx (otherwise it is, to any estimator, a rotation at 1 px of noise).
+constexpr double kMinParallaxPx = 3.0;
+
+bool HasParallax(const UnifiedCamera& camera, const TargetDraw& target, const PoseDraw& pose) {
+  if (pose.pure_rotation) return true;
+  std::vector<BearingPair> pairs;
+  std::vector<int> indices;
+  for (const Eigen::Vector3d& p_initial : target.points_initial) {
+    const Eigen::Vector3d p_desired = pose.R_initial_desired.transpose() * (p_initial - pose.t_initial_desired_m);
+    const Eigen::Vector3d f_initial = p_initial.normalized(), f_desired = p_desired.normalized();
+    pairs.push_back({f_initial, f_desired, camera.PixelsPerRadian(f_initial), camera.PixelsPerRadian(f_desired)});
+    indices.push_back(static_cast<int>(indices.size()));
+  }
+  const Eigen::Matrix3d R = FitRotation(pairs, indices);
+  double sum_squared = 0.0;
+  for (const BearingPair& pair : pairs) sum_squared += std::pow(RotationTransferErrorPx(R, pair), 2);
+  return std::sqrt(sum_squared / static_cast<double>(pairs.size())) >= kMinParallaxPx;
+}
+
 bool Acceptable(const UnifiedCamera& camera, double border, const TargetDraw& target,
                 const PoseDraw& pose) {
   const Eigen::Matrix3d R_desired_initial = pose.R_initial_desired.transpose();
@@ -313,7 +338,7 @@ bool Acceptable(const UnifiedCamera& camera, double border, const TargetDraw& ta
     if (!SeenWell(camera, R_desired_initial * (p_initial - pose.t_initial_desired_m), border))
       return false;
   }
-  return WellConditioned(target, pose);
+  return WellConditioned(target, pose) && HasParallax(camera, target, pose);
 }
 
 }  // namespace
@@ -368,15 +393,15 @@ SyntheticScene GenerateRandomScene(std::uint64_t seed, const RandomSceneOptions&
   // hence at least 8 points (when max_points allows it).
   const bool planar = Bernoulli(rng, options.planar_probability);
   const bool pure_rotation = Bernoulli(rng, options.pure_rotation_probability);
-  const int min_points =
-      planar || pure_rotation
-          ? options.min_points
-          : std::min(options.max_points, std::max(options.min_points, kMinCorrespondencesEssential));
+  const int min_points = planar || pure_rotation
+                             ? options.min_points
+                             : std::min(options.max_points,
+                                        std::max(options.min_points, kMinCorrespondencesEssential));
   const int num_points = std::uniform_int_distribution<int>(min_points, options.max_points)(rng);
   const double half_field_of_view = HalfFieldOfView(camera);
   for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
     const TargetDraw target = RandomTarget(rng, num_points, planar, half_field_of_view);
-    const PoseDraw pose = RandomDesiredPose(rng, target, pure_rotation);
+    const PoseDraw pose = RandomDesiredPose(rng, target, pure_rotation, options);
     if (!Acceptable(camera, border, target, pose)) continue;
     scene.points_initial_m = target.points_initial;
     scene.R_initial_desired = pose.R_initial_desired;

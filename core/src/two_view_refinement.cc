@@ -23,8 +23,8 @@ void Damp(Eigen::MatrixXd* normal_matrix, double damping) {
 }
 
 struct TwoViewStep {
-  Eigen::VectorXd camera;               // rotation (3) then translation tangent (0 or 2)
-  std::vector<Eigen::VectorXd> points;  // 2 (direction tangent) or 3 each
+  Eigen::VectorXd camera;               // rotation (3), translation tangent (0 or 2), plane (0 or 3)
+  std::vector<Eigen::VectorXd> points;  // 2 (ray tangent) or 3 each
 };
 
 class TwoViewProblem {
@@ -44,8 +44,8 @@ class TwoViewProblem {
   }
 
   std::optional<TwoViewStep> SolveStep(const TwoViewState& state, double damping) const {
-    const int camera_dof = model_ == TranslationModel::kZero ? 3 : 5;
-    const int point_dof = model_ == TranslationModel::kZero ? 2 : 3;
+    const int camera_dof = CameraDof();
+    const int point_dof = model_ == TranslationModel::kUnitNorm ? 3 : 2;
     const Eigen::Matrix<double, 3, 2> translation_basis = TangentBasis(state.t_initial_desired.normalized());
     Eigen::MatrixXd U = Eigen::MatrixXd::Zero(camera_dof, camera_dof);
     Eigen::VectorXd gradient_camera = Eigen::VectorXd::Zero(camera_dof);
@@ -68,9 +68,21 @@ class TwoViewProblem {
                                                 (*observations_.pixels_desired)[j]);
       Eigen::MatrixXd J_camera(4, camera_dof);
       J_camera.leftCols(3) = J.leftCols(3);
-      if (camera_dof == 5) J_camera.rightCols(2) = J.middleCols(3, 3) * translation_basis;
-      const Eigen::MatrixXd J_point = point_dof == 2 ? Eigen::MatrixXd(J.rightCols(3) * TangentBasis(point))
-                                                     : Eigen::MatrixXd(J.rightCols(3));
+      if (camera_dof >= 5) J_camera.middleCols(3, 2) = J.middleCols(3, 3) * translation_basis;
+      Eigen::MatrixXd J_point;
+      if (model_ == TranslationModel::kPlanar) {
+        // p = g / (w^T g) for the ray g = p / |p|: dp/dw = -p p^T and, for a
+        // tangent step of g, dp/dg = (I - p w^T) / (w^T g).
+        const Eigen::Vector3d& w = state.plane_initial;
+        const Eigen::Vector3d g = point.normalized();
+        J_camera.rightCols(3) = -J.rightCols(3) * point * point.transpose();
+        J_point = J.rightCols(3) * (Eigen::Matrix3d::Identity() - point * w.transpose()) * TangentBasis(g) /
+                  w.dot(g);
+      } else if (point_dof == 2) {
+        J_point = J.rightCols(3) * TangentBasis(point);
+      } else {
+        J_point = J.rightCols(3);
+      }
       U += J_camera.transpose() * J_camera;
       gradient_camera -= J_camera.transpose() * r;
       Eigen::MatrixXd V = J_point.transpose() * J_point;
@@ -99,17 +111,20 @@ class TwoViewProblem {
   TwoViewState Apply(const TwoViewState& state, const TwoViewStep& step) const {
     TwoViewState next = state;
     next.R_initial_desired = state.R_initial_desired * ExpSO3(step.camera.head<3>());
-    if (model_ == TranslationModel::kUnitNorm) {
+    if (model_ != TranslationModel::kZero) {
       const Eigen::Vector3d t = state.t_initial_desired.normalized();
-      next.t_initial_desired = (t + TangentBasis(t) * step.camera.tail<2>()).normalized();
+      next.t_initial_desired = (t + TangentBasis(t) * step.camera.segment<2>(3)).normalized();
     }
+    if (model_ == TranslationModel::kPlanar) next.plane_initial = state.plane_initial + step.camera.tail<3>();
     for (int j : observations_.indices) {
       const Eigen::Vector3d& point = state.points_initial[j];
-      if (model_ == TranslationModel::kZero) {
-        next.points_initial[j] = (point + TangentBasis(point) * step.points[j]).normalized();
-      } else {
+      if (model_ == TranslationModel::kUnitNorm) {
         next.points_initial[j] = point + step.points[j];
+        continue;
       }
+      const Eigen::Vector3d g = point.normalized();
+      const Eigen::Vector3d ray = (g + TangentBasis(g) * step.points[j]).normalized();
+      next.points_initial[j] = model_ == TranslationModel::kZero ? ray : Eigen::Vector3d(ray / next.plane_initial.dot(ray));
     }
     return next;
   }
@@ -127,6 +142,16 @@ class TwoViewProblem {
   }
 
  private:
+  // Rotation 3, translation tangent 2 (not for kZero), plane 3 (kPlanar).
+  int CameraDof() const {
+    switch (model_) {
+      case TranslationModel::kZero: return 3;
+      case TranslationModel::kUnitNorm: return 5;
+      case TranslationModel::kPlanar: return 8;
+    }
+    return 5;
+  }
+
   const TwoViewObservations& observations_;
   TranslationModel model_;
 };

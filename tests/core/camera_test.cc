@@ -3,17 +3,19 @@
 
 #include "vsplan/core/camera.h"
 
-#include <gtest/gtest.h>
-
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
-#include <opencv2/ccalib/omnidir.hpp>
-#include <opencv2/core.hpp>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/ccalib/omnidir.hpp>
+#include <opencv2/core.hpp>
 
 namespace vsplan {
 namespace {

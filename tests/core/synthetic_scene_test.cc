@@ -3,15 +3,18 @@
 
 #include "vsplan/core/synthetic_scene.h"
 
-#include <gtest/gtest.h>
-
-#include <Eigen/Geometry>
-#include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
 
 namespace vsplan {
 namespace {
@@ -377,7 +380,8 @@ bool IsPlanar(const std::vector<Eigen::Vector3d>& points) {
 
 // Checks one generated scene against the contract of GenerateRandomScene.
 void ExpectValidScene(const SyntheticScene& scene, const RandomSceneOptions& options) {
-  constexpr double kMinDepthM = 0.2;
+  constexpr double kMinDepthM = 0.3;  // synthetic_scene.h: depth 0.3-2 m in both views
+  constexpr double kMaxDepthM = 2.0;
   constexpr double kOrthonormalTolerance = 1e-12;
   const int n = static_cast<int>(scene.points_initial_m.size());
   EXPECT_GE(n, options.min_points);
@@ -412,6 +416,8 @@ void ExpectValidScene(const SyntheticScene& scene, const RandomSceneOptions& opt
         scene.R_initial_desired.transpose() * (p_initial - scene.t_initial_desired_m);
     EXPECT_GE(p_initial.z(), kMinDepthM);
     EXPECT_GE(p_desired.z(), kMinDepthM);
+    EXPECT_LE(p_initial.z(), kMaxDepthM);
+    EXPECT_LE(p_desired.z(), kMaxDepthM);
     const std::optional<Eigen::Vector2d> pixel_initial = camera.Project(p_initial);
     const std::optional<Eigen::Vector2d> pixel_desired = camera.Project(p_desired);
     ASSERT_TRUE(pixel_initial && pixel_desired);
@@ -432,6 +438,10 @@ TEST(GenerateRandomSceneTest, FiveHundredSeedsAreValid) {
     const SyntheticScene scene = GenerateRandomScene(seed, options);
     ExpectValidScene(scene, options);
     EXPECT_GT(scene.t_initial_desired_m.norm(), 0.0);  // pure_rotation_probability = 0
+    // A translating camera and a non-planar target need the essential matrix.
+    if (!IsPlanar(scene.points_initial_m)) {
+      EXPECT_GE(static_cast<int>(scene.points_initial_m.size()), kMinCorrespondencesEssential);
+    }
     if (IsPlanar(scene.points_initial_m)) ++planar;
     if (scene.camera_true.xi == 0.0) ++pinhole;
     if (scene.camera_true.xi > 1.0) ++large_xi;

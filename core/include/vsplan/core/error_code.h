@@ -11,7 +11,7 @@ enum class ErrorCode {
   kInvalidCamera,              // intrinsics non-finite, non-positive focal, bad size, bad xi
   kTooFewCorrespondences,      // fewer than the method needs (8 general, 4 planar, 4 PnP)
   kNonFinitePixel,             // NaN or infinity in a pixel
-  kPixelOutOfImage,            // pixel outside [0, width) x [0, height)
+  kPixelOutOfImage,            // pixel outside [-0.5, width - 0.5] x [-0.5, height - 0.5] (camera.h)
   kPixelNotBackProjectable,    // pixel outside the unified model's image disk (xi > 1)
   kDuplicateCorrespondence,    // the same correspondence given twice
   kTargetModelSizeMismatch,    // target_model has a different size than correspondences

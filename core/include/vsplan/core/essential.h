@@ -22,6 +22,14 @@ std::vector<Eigen::Matrix3d> EightPointEssential(const std::vector<BearingPair>&
                                                  const Eigen::Matrix3d& conditioning_initial,
                                                  const Eigen::Matrix3d& conditioning_desired);
 
+// OpenCV's five-point RANSAC (Nister 2004, cv::findEssentialMat; its RNG is
+// seeded with a constant, so the answer is deterministic) on the virtual-plane
+// points of the pairs whose rays have z > 0. The five-point solver is far
+// less sensitive to noise than the eight-point one on weak geometry (few
+// points, a narrow target); its hypotheses join ours and the scores decide.
+// The threshold is converted to the virtual plane at the mean px/rad scale.
+std::vector<Eigen::Matrix3d> FivePointEssentialOpenCv(const std::vector<BearingPair>& pairs, double threshold_px);
+
 // First-order geometric (Sampson) distance of one correspondence to E, in
 // pixels: the epipolar residual divided by its gradient with respect to
 // tangent displacements of both bearings, each weighted by its px/rad scale.

@@ -62,7 +62,7 @@ struct RelativePoseEstimate {
   // metric, exactly zero for a pure rotation.
   Eigen::Vector3d t_initial_desired = Eigen::Vector3d::Zero();
   bool metric = false;
-  // False for a pure rotation: points_initial_m are then unit bearings.
+  // False for a pure rotation: points_initial are then unit bearings.
   bool has_depth = true;
   // Target points in the initial camera frame (units of t), one per
   // correspondence; outliers are triangulated with the final pose too.

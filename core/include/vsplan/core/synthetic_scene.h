@@ -37,7 +37,9 @@ struct SyntheticScene {
 // seeded noise (u then v, initial then desired, point by point), intrinsics
 // from camera_estimate, the target model (points in the desired frame) and the
 // scale when the scene says the user has them. Fails with kPixelOutOfImage or
-// kPixelNotBackProjectable naming the point when the truth cannot be seen.
+// kPixelNotBackProjectable naming the point when the truth cannot be seen,
+// and with kInvalidCamera when camera_true is invalid. Precondition:
+// noise.magnitude_px finite and >= 0.
 Result<EstimationProblem> RenderEstimationProblem(const SyntheticScene& scene);
 
 struct RandomSceneOptions {
@@ -48,10 +50,17 @@ struct RandomSceneOptions {
   double max_noise_px = 2.0;
   double max_focal_error = 0.05;  // relative error of fx, fy in camera_estimate
   double pure_rotation_probability = 0.0;
+  double min_baseline_ratio = 0.1;  // camera-centre distance over the target distance
+  double max_baseline_ratio = 0.6;
 };
 
 // A random, visible, non-degenerate scene (all points in both images, depth
-// 0.3-2 m, baseline 0.1-0.6 of the target distance). Deterministic in `seed`.
+// 0.3-2 m, baseline min-max_baseline_ratio of the target distance, and a translation whose
+// parallax a pure rotation cannot explain to 3 px RMS). Deterministic in `seed`.
+// Preconditions: 4 <= min_points <= max_points, probabilities in [0, 1],
+// max_focal_error in [0, 1). Non-planar translating scenes get >= 8 points
+// (the essential matrix needs them); pure rotations have no camera_distance_m.
+// camera_estimate's principal point moves by up to max_focal_error * 0.2 * f.
 SyntheticScene GenerateRandomScene(std::uint64_t seed, const RandomSceneOptions& options = {});
 
 // Angle of R_a^T R_b, degrees; angle between two directions, degrees.

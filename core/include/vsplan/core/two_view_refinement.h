@@ -25,14 +25,20 @@ namespace vsplan {
 
 enum class TranslationModel {
   kZero,      // pure rotation: t = 0 and points are directions (no depth)
-  kUnitNorm,  // up to scale: |t| = 1 (essential or homography); a known
-              // distance fixes the scale after refinement
+  kUnitNorm,  // up to scale: |t| = 1 (essential matrix); a known distance
+              // fixes the scale after refinement
+  kPlanar,    // |t| = 1 and every point on the plane w^T p = 1 (homography):
+              // a plane is a critical surface of the general two-view model
+              // (a one-parameter family of poses explains it exactly), so a
+              // planar target is refined on its plane, 8 + 2n parameters
 };
 
 struct TwoViewState {
   Eigen::Matrix3d R_initial_desired = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t_initial_desired = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> points_initial;  // for kZero: unit directions
+  // kPlanar: the plane w^T p = 1 in the initial frame (w = n / d, units of 1/t).
+  Eigen::Vector3d plane_initial = Eigen::Vector3d::Zero();
 };
 
 struct TwoViewObservations {
