@@ -11,7 +11,7 @@ namespace vsplan {
 
 namespace {
 
-Eigen::Matrix3d Reshape(const Eigen::VectorXd& e) {
+Eigen::Matrix3d Reshape(const Eigen::Matrix<double, 9, 1>& e) {
   Eigen::Matrix3d m;
   m << e(0), e(1), e(2), e(3), e(4), e(5), e(6), e(7), e(8);
   return m;
@@ -68,19 +68,27 @@ std::vector<Eigen::Matrix3d> EightPointEssential(const std::vector<BearingPair>&
   const int n = static_cast<int>(indices.size());
   if (n < 8) return {};
   // Each row: a^T E' b = 0 with a = T_i f_i, b = T_d f_d, E' row-major.
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(std::max(n, 9), 9);
+  // The 9x9 normal matrix A^T A instead of the n x 9 design matrix: the same
+  // null vectors, O(n) to build; Hartley's conditioning keeps it well scaled.
+  Eigen::Matrix<double, 9, 9> normal = Eigen::Matrix<double, 9, 9>::Zero();
   for (int row = 0; row < n; ++row) {
     const BearingPair& pair = pairs[indices[row]];
     const Eigen::Vector3d a = (conditioning_initial * pair.initial).normalized();
     const Eigen::Vector3d b = (conditioning_desired * pair.desired).normalized();
-    for (int j = 0; j < 3; ++j) A.block<1, 3>(row, 3 * j) = a(j) * b.transpose();
+    Eigen::Matrix<double, 9, 1> r;
+    for (int j = 0; j < 3; ++j) r.segment<3>(3 * j) = a(j) * b;
+    normal.selfadjointView<Eigen::Lower>().rankUpdate(r);
   }
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
+  normal = normal.selfadjointView<Eigen::Lower>();
+  // Eigenvalues ascending: column 0 is the least singular vector, column 1 the next.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eigen(normal);
+  const Eigen::Matrix<double, 9, 1> least = eigen.eigenvectors().col(0);
+  const Eigen::Matrix<double, 9, 1> next = eigen.eigenvectors().col(1);
   const auto decondition = [&](const Eigen::Matrix3d& E_conditioned) {
     return ProjectToEssential(conditioning_initial.transpose() * E_conditioned * conditioning_desired);
   };
   // The eight-point solution: the least singular vector.
-  std::vector<Eigen::Matrix3d> candidates = {decondition(Reshape(svd.matrixV().col(8)))};
+  std::vector<Eigen::Matrix3d> candidates = {decondition(Reshape(least))};
   // Near-degenerate configurations (a narrow target, a rotation that mimics
   // the translation) leave a second small singular value: the eight-point
   // answer is then an arbitrary member of the pencil F1 + x F2 and its
@@ -88,8 +96,8 @@ std::vector<Eigen::Matrix3d> EightPointEssential(const std::vector<BearingPair>&
   // has det = 0, a cubic in x (as in the seven-point algorithm, Hartley &
   // Zisserman §11.1.2): its real roots join the candidates, and RANSAC
   // scores them all.
-  const Eigen::Matrix3d F1 = Reshape(svd.matrixV().col(8));
-  const Eigen::Matrix3d F2 = Reshape(svd.matrixV().col(7));
+  const Eigen::Matrix3d F1 = Reshape(least);
+  const Eigen::Matrix3d F2 = Reshape(next);
   const auto det = [&](double x) { return (F1 + x * F2).determinant(); };
   // det(F1 + x F2) = c3 x^3 + c2 x^2 + c1 x + c0, from four samples.
   const double d0 = det(0.0), d1 = det(1.0), dm = det(-1.0), d2 = det(2.0);

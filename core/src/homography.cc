@@ -34,20 +34,23 @@ std::vector<Eigen::Matrix3d> DltHomography(const std::vector<BearingPair>& pairs
   const int n = static_cast<int>(indices.size());
   if (n < 4) return {};
   // a x (H' b) = 0, three rows per point (rank 2), H' row-major.
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(std::max(3 * n, 9), 9);
+  // Accumulated as the 9x9 normal matrix (same null vector, O(n)).
+  Eigen::Matrix<double, 9, 9> normal = Eigen::Matrix<double, 9, 9>::Zero();
   for (int k = 0; k < n; ++k) {
     const BearingPair& pair = pairs[indices[k]];
     const Eigen::Vector3d a = (conditioning_initial * pair.initial).normalized();
     const Eigen::RowVector3d b = (conditioning_desired * pair.desired).normalized().transpose();
-    A.block<1, 3>(3 * k, 3) = -a.z() * b;
-    A.block<1, 3>(3 * k, 6) = a.y() * b;
-    A.block<1, 3>(3 * k + 1, 0) = a.z() * b;
-    A.block<1, 3>(3 * k + 1, 6) = -a.x() * b;
-    A.block<1, 3>(3 * k + 2, 0) = -a.y() * b;
-    A.block<1, 3>(3 * k + 2, 3) = a.x() * b;
+    Eigen::Matrix<double, 3, 9> rows = Eigen::Matrix<double, 3, 9>::Zero();
+    rows.block<1, 3>(0, 3) = -a.z() * b;
+    rows.block<1, 3>(0, 6) = a.y() * b;
+    rows.block<1, 3>(1, 0) = a.z() * b;
+    rows.block<1, 3>(1, 6) = -a.x() * b;
+    rows.block<1, 3>(2, 0) = -a.y() * b;
+    rows.block<1, 3>(2, 3) = a.x() * b;
+    normal.noalias() += rows.transpose() * rows;
   }
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
-  const Eigen::VectorXd h = svd.matrixV().col(8);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eigen(normal);
+  const Eigen::Matrix<double, 9, 1> h = eigen.eigenvectors().col(0);
   Eigen::Matrix3d H_conditioned;
   H_conditioned << h(0), h(1), h(2), h(3), h(4), h(5), h(6), h(7), h(8);
   const Eigen::Matrix3d H = conditioning_initial.inverse() * H_conditioned * conditioning_desired;

@@ -22,8 +22,10 @@ struct LmReport {
 template <class Problem, class State>
 LmReport MinimizeLevenbergMarquardt(const Problem& problem, State* state, int max_iterations) {
   constexpr double kInitialDamping = 1e-4;
-  constexpr double kRelativeCostTolerance = 1e-14;
-  constexpr double kRelativeStepTolerance = 1e-13;
+  // A relative decrease of 1e-9 is far below any pixel noise: further
+  // iterations only polish digits (and weak geometry has long flat valleys).
+  constexpr double kRelativeCostTolerance = 1e-9;
+  constexpr double kRelativeStepTolerance = 1e-10;
   LmReport report;
   double cost = problem.Cost(*state);
   report.initial_cost = cost;

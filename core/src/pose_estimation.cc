@@ -156,7 +156,12 @@ std::optional<ModelFit> FitModel(EstimationMethod method, int sample_size, GricM
                                  const std::vector<Eigen::Matrix3d>& other_hypotheses = {}) {
   const int n = static_cast<int>(pairs.size());
   const double threshold = LinearThresholdPx(options);
-  const auto ransac = Ransac<Eigen::Matrix3d>(n, sample_size, fit, residual, ToRansacOptions(options, threshold));
+  // A fit is only used with at least kMinInlierShare inliers, so draws beyond
+  // those that find such a model with the requested confidence are wasted.
+  RansacOptions ransac_options = ToRansacOptions(options, threshold);
+  ransac_options.max_iterations = std::min(
+      ransac_options.max_iterations, RansacIterationsNeeded(kMinInlierShare, sample_size, options.ransac_confidence));
+  const auto ransac = Ransac<Eigen::Matrix3d>(n, sample_size, fit, residual, ransac_options);
   if (!ransac) return std::nullopt;
   const auto evaluate = [&](const Eigen::Matrix3d& matrix) {
     ModelFit candidate;
@@ -201,6 +206,16 @@ std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, cons
     return EightPointEssential(pairs, indices, c.initial, c.desired);
   };
   const auto residual = [&](const Eigen::Matrix3d& E, int i) { return EssentialSampsonErrorPx(E, pairs[i]); };
+  std::optional<ModelFit> eight_point = FitModel(EstimationMethod::kEssential, kMinCorrespondencesEssential,
+                                                 kGricEssential, pairs, fit, residual, options);
+  // Weak geometry (some correspondences beyond the threshold or residuals of
+  // pixels): OpenCV's five-point hypotheses join the eight-point ones.
+  constexpr double kWeakInlierShare = 0.9;
+  const int n = static_cast<int>(pairs.size());
+  const double rms = eight_point ? std::sqrt(eight_point->msac / n) : HUGE_VAL;
+  if (eight_point && eight_point->num_inliers >= kWeakInlierShare * n && rms < options.ransac_threshold_px) {
+    return eight_point;
+  }
   return FitModel(EstimationMethod::kEssential, kMinCorrespondencesEssential, kGricEssential, pairs, fit, residual,
                   options, FivePointEssentialOpenCv(pairs, LinearThresholdPx(options)));
 }

@@ -13,18 +13,29 @@ namespace vsplan {
 
 namespace {
 
+// Small matrices bounded by the largest blocks (camera 8, point 3): stack
+// storage, no allocation in the inner loop.
+using CameraMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8>;
+using CameraVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1>;
+using PointMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
+using PointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
+using CameraPointMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 3>;
+using ResidualCameraMatrix = Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, 8>;
+using ResidualPointMatrix = Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, 3>;
+
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Marquardt scaling: damp each diagonal entry in proportion to itself.
-void Damp(Eigen::MatrixXd* normal_matrix, double damping) {
+template <class Matrix>
+void Damp(Matrix* normal_matrix, double damping) {
   for (int i = 0; i < normal_matrix->rows(); ++i) {
     (*normal_matrix)(i, i) += damping * std::max((*normal_matrix)(i, i), 1e-9);
   }
 }
 
 struct TwoViewStep {
-  Eigen::VectorXd camera;               // rotation (3), translation tangent (0 or 2), plane (0 or 3)
-  std::vector<Eigen::VectorXd> points;  // 2 (ray tangent) or 3 each
+  CameraVector camera;               // rotation (3), translation tangent (0 or 2), plane (0 or 3)
+  std::vector<PointVector> points;   // 2 (ray tangent) or 3 each
 };
 
 class TwoViewProblem {
@@ -47,13 +58,14 @@ class TwoViewProblem {
     const int camera_dof = CameraDof();
     const int point_dof = model_ == TranslationModel::kUnitNorm ? 3 : 2;
     const Eigen::Matrix<double, 3, 2> translation_basis = TangentBasis(state.t_initial_desired.normalized());
-    Eigen::MatrixXd U = Eigen::MatrixXd::Zero(camera_dof, camera_dof);
-    Eigen::VectorXd gradient_camera = Eigen::VectorXd::Zero(camera_dof);
-    Eigen::MatrixXd reduced = Eigen::MatrixXd::Zero(camera_dof, camera_dof);
-    Eigen::VectorXd reduced_rhs = Eigen::VectorXd::Zero(camera_dof);
+    CameraMatrix U = CameraMatrix::Zero(camera_dof, camera_dof);
+    CameraVector gradient_camera = CameraVector::Zero(camera_dof);
+    CameraMatrix reduced = CameraMatrix::Zero(camera_dof, camera_dof);
+    CameraVector reduced_rhs = CameraVector::Zero(camera_dof);
     struct PointBlock {
-      Eigen::MatrixXd V_inverse, W;
-      Eigen::VectorXd gradient;
+      PointMatrix V_inverse;
+      CameraPointMatrix W;
+      PointVector gradient;
     };
     std::vector<PointBlock> blocks(state.points_initial.size());
     for (int j : observations_.indices) {
@@ -66,10 +78,10 @@ class TwoViewProblem {
       const Eigen::Vector4d r = TwoViewResidual(*observations_.camera, state.R_initial_desired,
                                                 state.t_initial_desired, point, (*observations_.pixels_initial)[j],
                                                 (*observations_.pixels_desired)[j]);
-      Eigen::MatrixXd J_camera(4, camera_dof);
+      ResidualCameraMatrix J_camera(4, camera_dof);
       J_camera.leftCols(3) = J.leftCols(3);
       if (camera_dof >= 5) J_camera.middleCols(3, 2) = J.middleCols(3, 3) * translation_basis;
-      Eigen::MatrixXd J_point;
+      ResidualPointMatrix J_point;
       if (model_ == TranslationModel::kPlanar) {
         // p = g / (w^T g) for the ray g = p / |p|: dp/dw = -p p^T and, for a
         // tangent step of g, dp/dg = (I - p w^T) / (w^T g).
@@ -85,7 +97,7 @@ class TwoViewProblem {
       }
       U += J_camera.transpose() * J_camera;
       gradient_camera -= J_camera.transpose() * r;
-      Eigen::MatrixXd V = J_point.transpose() * J_point;
+      PointMatrix V = J_point.transpose() * J_point;
       Damp(&V, damping);
       PointBlock& block = blocks[j];
       block.V_inverse = V.inverse();
@@ -178,7 +190,7 @@ class PoseToModelProblem {
   }
 
   std::optional<Eigen::Matrix<double, 6, 1>> SolveStep(const PoseState& state, double damping) const {
-    Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(6, 6);
+    Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> gradient = Eigen::Matrix<double, 6, 1>::Zero();
     for (int j : indices_) {
       Eigen::Matrix<double, 2, 3> J_projection;

@@ -49,7 +49,7 @@ struct EstimationOptions {
   std::uint64_t ransac_seed = 0x5eed;  // same seed, same answer
   double expected_noise_px = 1.0;      // sigma of the pixel noise assumed by GRIC model selection
   bool refine = true;                  // joint reprojection-error refinement
-  int refinement_max_iterations = 100;
+  int refinement_max_iterations = 100;  // per Levenberg–Marquardt run
 };
 
 enum class EstimationMethod { kEssential, kHomography, kPureRotation, kPnp };
