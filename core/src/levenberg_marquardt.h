@@ -30,6 +30,7 @@ LmReport MinimizeLevenbergMarquardt(const Problem& problem, State* state, int ma
   double cost = problem.Cost(*state);
   report.initial_cost = cost;
   double damping = kInitialDamping;
+  double growth = 2.0;
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
     report.iterations = iteration + 1;
     const auto step = problem.SolveStep(*state, damping);
@@ -44,13 +45,17 @@ LmReport MinimizeLevenbergMarquardt(const Problem& problem, State* state, int ma
       const double decrease = cost - candidate_cost;
       *state = std::move(candidate);
       cost = candidate_cost;
-      damping = std::max(damping / 10.0, 1e-12);
+      damping = std::max(damping / 3.0, 1e-12);
+      growth = 2.0;
       if (decrease <= kRelativeCostTolerance * cost ||
           problem.StepNorm(*step) <= kRelativeStepTolerance * (problem.StateNorm(*state) + 1e-300)) {
         break;
       }
     } else {
-      damping *= 10.0;
+      // Nielsen's growth (Madsen, Nielsen & Tingleff 2004 §3.1): gentle after
+      // an accepted step, doubling on consecutive rejections.
+      damping *= growth;
+      growth *= 2.0;
       if (damping > 1e12) break;
     }
   }

@@ -215,8 +215,10 @@ TEST(PoseEstimation, GrossOutliersAreFlaggedAndIgnored) {
   ASSERT_TRUE(reference.ok()) << reference.error().message;
   for (int i : outliers) EXPECT_FALSE(estimate->inliers[i]) << i;
   EXPECT_EQ(estimate->num_inliers, static_cast<int>(problem.pixels_initial.size() - outliers.size()));
-  // Same inliers, same maximum-likelihood problem: the same answer.
-  EXPECT_LT(RotationErrorDeg(estimate->R_initial_desired, reference->R_initial_desired), 1e-6);
+  // Same inliers, same maximum-likelihood problem: the same minimum, to the
+  // refinement's stopping tolerance (1e-9 relative cost decrease; 1e-4 deg
+  // is three orders below this scene's noise-level error).
+  EXPECT_LT(RotationErrorDeg(estimate->R_initial_desired, reference->R_initial_desired), 1e-4);
   EXPECT_LT(Errors(*estimate, scene).rotation_deg, 2.0);
 }
 
