@@ -17,11 +17,9 @@ namespace {
 // storage, no allocation in the inner loop.
 using CameraMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8>;
 using CameraVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1>;
-using PointMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
 using PointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
-using CameraPointMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 3>;
+using CameraPointMatrix = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 8, 3>;
 using ResidualCameraMatrix = Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, 8>;
-using ResidualPointMatrix = Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, 3>;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -32,6 +30,19 @@ void Damp(Matrix* normal_matrix, double damping) {
     (*normal_matrix)(i, i) += damping * std::max((*normal_matrix)(i, i), 1e-9);
   }
 }
+
+struct PointBlock {
+  Eigen::Matrix3d V = Eigen::Matrix3d::Identity();  // J_point^T J_point
+  CameraPointMatrix W;                                // J_camera^T J_point
+  Eigen::Vector3d gradient = Eigen::Vector3d::Zero();  // -J_point^T r
+};
+
+struct NormalBlocks {
+  bool valid = true;  // false when a point cannot be projected
+  CameraMatrix U;     // J_camera^T J_camera
+  CameraVector gradient_camera;
+  std::vector<PointBlock> points;
+};
 
 struct TwoViewStep {
   CameraVector camera;               // rotation (3), translation tangent (0 or 2), plane (0 or 3)
@@ -54,68 +65,46 @@ class TwoViewProblem {
     return std::isfinite(cost) ? cost : kInfinity;
   }
 
-  std::optional<TwoViewStep> SolveStep(const TwoViewState& state, double damping) const {
-    const int camera_dof = CameraDof();
-    const int point_dof = model_ == TranslationModel::kUnitNorm ? 3 : 2;
-    const Eigen::Matrix<double, 3, 2> translation_basis = TangentBasis(state.t_initial_desired.normalized());
-    CameraMatrix U = CameraMatrix::Zero(camera_dof, camera_dof);
-    CameraVector gradient_camera = CameraVector::Zero(camera_dof);
-    CameraMatrix reduced = CameraMatrix::Zero(camera_dof, camera_dof);
-    CameraVector reduced_rhs = CameraVector::Zero(camera_dof);
-    struct PointBlock {
-      PointMatrix V_inverse;
-      CameraPointMatrix W;
-      PointVector gradient;
-    };
-    std::vector<PointBlock> blocks(state.points_initial.size());
-    for (int j : observations_.indices) {
-      const Eigen::Vector3d& point = state.points_initial[j];
-      Eigen::Matrix<double, 4, 9> J;
-      if (!TwoViewResidualJacobian(*observations_.camera, state.R_initial_desired, state.t_initial_desired, point,
-                                   &J)) {
-        return std::nullopt;
-      }
-      const Eigen::Vector4d r = TwoViewResidual(*observations_.camera, state.R_initial_desired,
-                                                state.t_initial_desired, point, (*observations_.pixels_initial)[j],
-                                                (*observations_.pixels_desired)[j]);
-      ResidualCameraMatrix J_camera(4, camera_dof);
-      J_camera.leftCols(3) = J.leftCols(3);
-      if (camera_dof >= 5) J_camera.middleCols(3, 2) = J.middleCols(3, 3) * translation_basis;
-      ResidualPointMatrix J_point;
-      if (model_ == TranslationModel::kPlanar) {
-        // p = g / (w^T g) for the ray g = p / |p|: dp/dw = -p p^T and, for a
-        // tangent step of g, dp/dg = (I - p w^T) / (w^T g).
-        const Eigen::Vector3d& w = state.plane_initial;
-        const Eigen::Vector3d g = point.normalized();
-        J_camera.rightCols(3) = -J.rightCols(3) * point * point.transpose();
-        J_point = J.rightCols(3) * (Eigen::Matrix3d::Identity() - point * w.transpose()) * TangentBasis(g) /
-                  w.dot(g);
-      } else if (point_dof == 2) {
-        J_point = J.rightCols(3) * TangentBasis(point);
-      } else {
-        J_point = J.rightCols(3);
-      }
-      U += J_camera.transpose() * J_camera;
-      gradient_camera -= J_camera.transpose() * r;
-      PointMatrix V = J_point.transpose() * J_point;
-      Damp(&V, damping);
-      PointBlock& block = blocks[j];
-      block.V_inverse = V.inverse();
-      block.W = J_camera.transpose() * J_point;
-      block.gradient = -J_point.transpose() * r;
-      reduced -= block.W * block.V_inverse * block.W.transpose();
-      reduced_rhs -= block.W * block.V_inverse * block.gradient;
+  // The Gauss–Newton blocks at `state`, undamped; rebuilt only when the state
+  // changed (a rejected step retries the same state with more damping).
+  const NormalBlocks& Blocks(const TwoViewState& state) const {
+    const bool same = cached_ && cached_state_.R_initial_desired == state.R_initial_desired &&
+                      cached_state_.t_initial_desired == state.t_initial_desired &&
+                      cached_state_.plane_initial == state.plane_initial &&
+                      cached_state_.points_initial == state.points_initial;
+    if (!same) {
+      cached_blocks_ = BuildBlocks(state);
+      cached_state_ = state;
+      cached_ = true;
     }
-    Damp(&U, damping);
-    reduced += U;
-    reduced_rhs += gradient_camera;
+    return cached_blocks_;
+  }
+
+  std::optional<TwoViewStep> SolveStep(const TwoViewState& state, double damping) const {
+    const NormalBlocks& blocks = Blocks(state);
+    if (!blocks.valid) return std::nullopt;
+    const int camera_dof = CameraDof();
+    CameraMatrix reduced = blocks.U;
+    Damp(&reduced, damping);
+    CameraVector reduced_rhs = blocks.gradient_camera;
+    std::vector<Eigen::Matrix3d> V_inverse(blocks.points.size());
+    for (int j : observations_.indices) {
+      const PointBlock& point = blocks.points[j];
+      Eigen::Matrix3d V = point.V;
+      Damp(&V, damping);
+      V_inverse[j] = V.inverse();
+      const CameraPointMatrix WV = point.W * V_inverse[j];
+      reduced.noalias() -= WV * point.W.transpose();
+      reduced_rhs.noalias() -= WV * point.gradient;
+    }
     TwoViewStep step;
     step.camera = reduced.ldlt().solve(reduced_rhs);
-    if (!step.camera.allFinite()) return std::nullopt;
-    step.points.resize(state.points_initial.size());
+    if (!step.camera.allFinite() || step.camera.size() != camera_dof) return std::nullopt;
+    step.points.resize(blocks.points.size());
     for (int j : observations_.indices) {
-      const PointBlock& block = blocks[j];
-      step.points[j] = block.V_inverse * (block.gradient - block.W.transpose() * step.camera);
+      const PointBlock& point = blocks.points[j];
+      const Eigen::Vector3d delta = V_inverse[j] * (point.gradient - point.W.transpose() * step.camera);
+      step.points[j] = delta.head(PointDof());
     }
     return step;
   }
@@ -154,6 +143,58 @@ class TwoViewProblem {
   }
 
  private:
+  // Per-point blocks, padded to three point parameters: a ray-tangent point
+  // (2 parameters) gets V(2, 2) = 1 and zero couplings, so its third
+  // increment is zero and every inverse is a fixed-size 3x3 one.
+  NormalBlocks BuildBlocks(const TwoViewState& state) const {
+    const int camera_dof = CameraDof();
+    const int point_dof = PointDof();
+    const Eigen::Matrix<double, 3, 2> translation_basis = TangentBasis(state.t_initial_desired.normalized());
+    NormalBlocks blocks;
+    blocks.U = CameraMatrix::Zero(camera_dof, camera_dof);
+    blocks.gradient_camera = CameraVector::Zero(camera_dof);
+    blocks.points.resize(state.points_initial.size());
+    for (int j : observations_.indices) {
+      const Eigen::Vector3d& point = state.points_initial[j];
+      Eigen::Matrix<double, 4, 9> J;
+      if (!TwoViewResidualJacobian(*observations_.camera, state.R_initial_desired, state.t_initial_desired, point,
+                                   &J)) {
+        blocks.valid = false;
+        return blocks;
+      }
+      const Eigen::Vector4d r = TwoViewResidual(*observations_.camera, state.R_initial_desired,
+                                                state.t_initial_desired, point, (*observations_.pixels_initial)[j],
+                                                (*observations_.pixels_desired)[j]);
+      ResidualCameraMatrix J_camera(4, camera_dof);
+      J_camera.leftCols(3) = J.leftCols(3);
+      if (camera_dof >= 5) J_camera.middleCols(3, 2) = J.middleCols(3, 3) * translation_basis;
+      Eigen::Matrix<double, 4, 3> J_point = Eigen::Matrix<double, 4, 3>::Zero();
+      if (model_ == TranslationModel::kPlanar) {
+        // p = g / (w^T g) for the ray g = p / |p|: dp/dw = -p p^T and, for a
+        // tangent step of g, dp/dg = (I - p w^T) / (w^T g).
+        const Eigen::Vector3d& w = state.plane_initial;
+        const Eigen::Vector3d g = point.normalized();
+        J_camera.rightCols(3) = -J.rightCols(3) * point * point.transpose();
+        J_point.leftCols(2) =
+            J.rightCols(3) * (Eigen::Matrix3d::Identity() - point * w.transpose()) * TangentBasis(g) / w.dot(g);
+      } else if (point_dof == 2) {
+        J_point.leftCols(2) = J.rightCols(3) * TangentBasis(point);
+      } else {
+        J_point = J.rightCols(3);
+      }
+      blocks.U.noalias() += J_camera.transpose() * J_camera;
+      blocks.gradient_camera.noalias() -= J_camera.transpose() * r;
+      PointBlock& block = blocks.points[j];
+      block.V = J_point.transpose() * J_point;
+      if (point_dof == 2) block.V(2, 2) = 1.0;
+      block.W = J_camera.transpose() * J_point;
+      block.gradient = -J_point.transpose() * r;
+    }
+    return blocks;
+  }
+
+  int PointDof() const { return model_ == TranslationModel::kUnitNorm ? 3 : 2; }
+
   // Rotation 3, translation tangent 2 (not for kZero), plane 3 (kPlanar).
   int CameraDof() const {
     switch (model_) {
@@ -166,6 +207,9 @@ class TwoViewProblem {
 
   const TwoViewObservations& observations_;
   TranslationModel model_;
+  mutable bool cached_ = false;
+  mutable TwoViewState cached_state_;
+  mutable NormalBlocks cached_blocks_;
 };
 
 struct PoseState {
