@@ -13,7 +13,6 @@ endif()
 option(VSPLAN_WERROR "Treat warnings as errors (CI builds)" OFF)
 option(VSPLAN_BUILD_TESTS "Build the tests" ON)
 option(VSPLAN_BUILD_BENCHMARKS "Build the benchmark programs" ON)
-option(VSPLAN_WITH_VISP_PEER "Build the ViSP peer (GPL; benchmarks and oracle tests only)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -364,6 +364,26 @@ TEST(PoseEstimationErrors, CollinearTargetModel) {
   EXPECT_EQ(CodeOf(problem), ErrorCode::kInvalidTargetModel);
 }
 
+TEST(PoseEstimationErrors, TargetModelBehindTheInitialCameraIsDegenerate) {
+  // A fisheye (xi = 1.2) sees rays behind it; PnP runs on the virtual plane,
+  // which only rays in front reach: with all but three behind, no pose.
+  const CameraIntrinsics intrinsics{180, 180, 320, 240, 0, 1.2, 640, 480, 0};
+  const UnifiedCamera camera(intrinsics);
+  EstimationProblem problem;
+  problem.camera = intrinsics;
+  std::vector<Eigen::Vector3d> model;
+  const std::vector<Eigen::Vector3d> points = {{0.3, 0.1, 1.0},   {-0.2, 0.2, 1.1}, {0.1, -0.3, 0.9},
+                                               {0.9, 0.2, -0.3},  {-0.8, 0.3, -0.2}, {0.2, 0.9, -0.25},
+                                               {-0.3, -0.9, -0.3}, {0.85, -0.4, -0.2}};
+  for (const Eigen::Vector3d& p : points) {
+    problem.pixels_initial.push_back(*camera.Project(p));
+    problem.pixels_desired.push_back(*camera.Project(p + Eigen::Vector3d(0.05, 0.0, 0.5)));
+    model.push_back(p + Eigen::Vector3d(0.05, 0.0, 0.5));  // the desired camera is 0.5 m behind
+  }
+  problem.target_model_desired_m = model;
+  EXPECT_EQ(CodeOf(problem), ErrorCode::kDegenerateGeometry);
+}
+
 TEST(PoseEstimationErrors, InvalidScaleAndCamera) {
   EstimationProblem problem = Render(GeneralScene());
   problem.camera_distance_m = -1.0;
