@@ -19,8 +19,8 @@ double ReadXi(const ObjectReader& object, CameraModel model) {
     return ReadNumber(object.Required("xi"), NumberRange::NonNegative()).value_or(0.0);
   }
   if (object.Has("xi")) {
-    object.Optional("xi").Report(
-        error_codes::kInvalidValue, "is only allowed with model \"unified\" (a pinhole camera has xi = 0)");
+    object.Optional("xi").Report(error_codes::kInvalidValue,
+                                 "is only allowed with model \"unified\" (a pinhole camera has xi = 0)");
   }
   return 0.0;
 }
@@ -33,12 +33,11 @@ int ReadImageSide(const Field& field) {
 
 std::optional<CameraIntrinsics> ReadCamera(const Field& field) {
   const ViolationCheckpoint checkpoint(field);
-  const ObjectReader object(field, {"model", "fx", "fy", "cx", "cy", "skew", "xi", "width", "height",
-                                    "dead_zone_radius_px"});
+  const ObjectReader object(field,
+                            {"model", "fx", "fy", "cx", "cy", "skew", "xi", "width", "height", "dead_zone_radius_px"});
   if (!object.present()) return std::nullopt;
   CameraIntrinsics camera;
-  const std::optional<CameraModel> model =
-      ReadEnum<CameraModel>(object.Required("model"), kCameraModelNames);
+  const std::optional<CameraModel> model = ReadEnum<CameraModel>(object.Required("model"), kCameraModelNames);
   camera.fx = ReadNumber(object.Required("fx"), NumberRange::Positive()).value_or(0.0);
   camera.fy = ReadNumber(object.Required("fy"), NumberRange::Positive()).value_or(0.0);
   camera.cx = ReadNumber(object.Required("cx")).value_or(0.0);

@@ -8,9 +8,7 @@ namespace {
 using internal::Json;
 
 // {"initial": ..., "desired": ...}: one number per view, pixels.
-Json PerView(double initial_px, double desired_px) {
-  return {{"initial", initial_px}, {"desired", desired_px}};
-}
+Json PerView(double initial_px, double desired_px) { return {{"initial", initial_px}, {"desired", desired_px}}; }
 
 Json WritePoints(const std::vector<Eigen::Vector3d>& points) {
   Json array = Json::array();
@@ -33,15 +31,13 @@ nlohmann::json EncodeEstimate(const RelativePoseEstimate& estimate) {
       {"inliers", std::move(inliers)},
       {"num_inliers", estimate.num_inliers},
       {"reprojection_rms_px", PerView(estimate.rms_initial_px, estimate.rms_desired_px)},
-      {"linear_reprojection_rms_px",
-       PerView(estimate.linear_rms_initial_px, estimate.linear_rms_desired_px)},
+      {"linear_reprojection_rms_px", PerView(estimate.linear_rms_initial_px, estimate.linear_rms_desired_px)},
       {"refinement_iterations", estimate.refinement_iterations},
       {"ambiguous", estimate.ambiguous},
   };
   if (estimate.alternative_R_initial_desired && estimate.alternative_t_initial_desired) {
-    body["alternative"] = {
-        {"R_initial_desired", internal::WriteMatrixRows(*estimate.alternative_R_initial_desired)},
-        {"t_initial_desired", internal::WriteVector(*estimate.alternative_t_initial_desired)}};
+    body["alternative"] = {{"R_initial_desired", internal::WriteMatrixRows(*estimate.alternative_R_initial_desired)},
+                           {"t_initial_desired", internal::WriteVector(*estimate.alternative_t_initial_desired)}};
   }
   return body;
 }

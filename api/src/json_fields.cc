@@ -76,8 +76,7 @@ std::string DescribePointer(const JsonPointer& pointer) {
 }
 
 void Field::Report(std::string_view code, std::string_view text) const {
-  violations->Add(ApiError{std::string(code), pointer.to_string(),
-                           DescribePointer(pointer) + " " + std::string(text)});
+  violations->Add(ApiError{std::string(code), pointer.to_string(), DescribePointer(pointer) + " " + std::string(text)});
 }
 
 std::optional<double> ReadNumber(const Field& field, NumberRange range) {
@@ -108,11 +107,10 @@ std::optional<std::int64_t> ReadInt(const Field& field, std::int64_t min, std::i
   }
   if (!InIntegerRange(value, min, max)) {
     field.Report(error_codes::kOutOfRange, "must be an integer in [" + std::to_string(min) + ", " +
-                                         std::to_string(max) + "], got " + value.dump());
+                                               std::to_string(max) + "], got " + value.dump());
     return std::nullopt;
   }
-  return value.is_number_float() ? static_cast<std::int64_t>(value.get<double>())
-                                 : value.get<std::int64_t>();
+  return value.is_number_float() ? static_cast<std::int64_t>(value.get<double>()) : value.get<std::int64_t>();
 }
 
 std::optional<bool> ReadBool(const Field& field) {
@@ -132,24 +130,21 @@ std::optional<std::size_t> ReadChoice(const Field& field, std::span<const std::s
   if (!text) return std::nullopt;
   const auto found = std::find(choices.begin(), choices.end(), *text);
   if (found == choices.end()) {
-    field.Report(error_codes::kInvalidValue,
-                 "must be one of " + JoinQuoted(choices) + ", got " + field.value->dump());
+    field.Report(error_codes::kInvalidValue, "must be one of " + JoinQuoted(choices) + ", got " + field.value->dump());
     return std::nullopt;
   }
   return static_cast<std::size_t>(found - choices.begin());
 }
 
-std::optional<std::vector<Field>> ReadArray(const Field& field, std::size_t min_size,
-                                            std::size_t max_size) {
+std::optional<std::vector<Field>> ReadArray(const Field& field, std::size_t min_size, std::size_t max_size) {
   if (field.value == nullptr) return std::nullopt;
   if (!field.value->is_array()) return ReportWrongType(field, "an array");
   const std::size_t size = field.value->size();
   if (size < min_size || size > max_size) {
     const std::string expected = min_size == max_size
-        ? std::to_string(min_size)
-        : "between " + std::to_string(min_size) + " and " + std::to_string(max_size);
-    field.Report(error_codes::kOutOfRange,
-                 "must have " + expected + " elements, got " + std::to_string(size));
+                                     ? std::to_string(min_size)
+                                     : "between " + std::to_string(min_size) + " and " + std::to_string(max_size);
+    field.Report(error_codes::kOutOfRange, "must have " + expected + " elements, got " + std::to_string(size));
     return std::nullopt;
   }
   std::vector<Field> elements;
@@ -177,8 +172,7 @@ std::optional<Eigen::Matrix3d> ReadMatrix3Rows(const Field& field) {
   return matrix;
 }
 
-ObjectReader::ObjectReader(const Field& field, std::initializer_list<std::string_view> allowed_keys)
-    : field_(field) {
+ObjectReader::ObjectReader(const Field& field, std::initializer_list<std::string_view> allowed_keys) : field_(field) {
   if (field.value == nullptr) return;
   if (!field.value->is_object()) {
     ReportWrongType(field, "an object");
@@ -187,17 +181,14 @@ ObjectReader::ObjectReader(const Field& field, std::initializer_list<std::string
   is_object_ = true;
   for (const auto& [key, value] : field.value->items()) {
     if (std::find(allowed_keys.begin(), allowed_keys.end(), key) != allowed_keys.end()) continue;
-    Field{&value, field.pointer / key, field.violations}
-        .Report(error_codes::kUnknownField,
-                "is not a known field (known: " +
-                    JoinQuoted(std::span<const std::string_view>(allowed_keys.begin(), allowed_keys.size())) +
-                    ")");
+    Field{&value, field.pointer / key, field.violations}.Report(
+        error_codes::kUnknownField,
+        "is not a known field (known: " +
+            JoinQuoted(std::span<const std::string_view>(allowed_keys.begin(), allowed_keys.size())) + ")");
   }
 }
 
-bool ObjectReader::Has(std::string_view key) const {
-  return is_object_ && field_.value->contains(key);
-}
+bool ObjectReader::Has(std::string_view key) const { return is_object_ && field_.value->contains(key); }
 
 Field ObjectReader::Optional(std::string_view key) const {
   const std::string name(key);
@@ -213,9 +204,7 @@ Field ObjectReader::Required(std::string_view key) const {
 
 Json WriteVector(const Eigen::Vector2d& vector) { return Json::array({vector.x(), vector.y()}); }
 
-Json WriteVector(const Eigen::Vector3d& vector) {
-  return Json::array({vector.x(), vector.y(), vector.z()});
-}
+Json WriteVector(const Eigen::Vector3d& vector) { return Json::array({vector.x(), vector.y(), vector.z()}); }
 
 Json WriteMatrixRows(const Eigen::Matrix3d& matrix) {
   Json rows = Json::array();

@@ -8,20 +8,19 @@
 // absent field yields std::nullopt without a report: whether absence is an
 // error is decided by ObjectReader::Required / Optional.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
-#include <string>
 #include <span>
+#include <string>
 #include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include "vsplan/api/json_error.h"
 
@@ -57,8 +56,7 @@ struct Field {
 // return their value only when every member was fine.
 class ViolationCheckpoint {
  public:
-  explicit ViolationCheckpoint(const Field& field)
-      : violations_(field.violations), count_(field.violations->count()) {}
+  explicit ViolationCheckpoint(const Field& field) : violations_(field.violations), count_(field.violations->count()) {}
 
   // `value` when nothing was reported since construction, else nullopt.
   template <class T>
@@ -108,9 +106,8 @@ std::optional<Enum> ReadEnum(const Field& field, std::span<const std::string_vie
 }
 
 // The elements of an array of [min_size, max_size] elements, each as a Field.
-std::optional<std::vector<Field>> ReadArray(
-    const Field& field, std::size_t min_size = 0,
-    std::size_t max_size = std::numeric_limits<std::size_t>::max());
+std::optional<std::vector<Field>> ReadArray(const Field& field, std::size_t min_size = 0,
+                                            std::size_t max_size = std::numeric_limits<std::size_t>::max());
 // Exactly 2 (3) finite numbers.
 std::optional<Eigen::Vector2d> ReadVector2(const Field& field);
 std::optional<Eigen::Vector3d> ReadVector3(const Field& field);

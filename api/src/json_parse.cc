@@ -113,8 +113,8 @@ std::optional<Json> ParseJson(std::string_view text, Violations& violations) {
   PointerTrackingSax sax(result);
   const bool parsed = Json::sax_parse(text, &sax);
   if (parsed) return result;
-  violations.Add(sax.error().value_or(
-      ApiError{std::string(error_codes::kInvalidJson), "", "the document is not valid JSON"}));
+  violations.Add(
+      sax.error().value_or(ApiError{std::string(error_codes::kInvalidJson), "", "the document is not valid JSON"}));
   return std::nullopt;
 }
 

@@ -19,8 +19,7 @@ std::optional<ObstacleSpec> ReadObstacle(const Field& field) {
   if (!object.present()) return std::nullopt;
   ObstacleSpec obstacle;
   obstacle.center_m = ReadVector3(object.Required("center_m")).value_or(Eigen::Vector3d::Zero());
-  obstacle.safe_distance_m =
-      ReadNumber(object.Required("safe_distance_m"), NumberRange::Positive()).value_or(0.0);
+  obstacle.safe_distance_m = ReadNumber(object.Required("safe_distance_m"), NumberRange::Positive()).value_or(0.0);
   return checkpoint.Checked(obstacle);
 }
 
@@ -45,8 +44,7 @@ std::optional<int> ReadSmallInt(const Field& field, int min, int max) {
 }
 
 Json WriteObstacle(const ObstacleSpec& obstacle) {
-  return {{"center_m", WriteVector(obstacle.center_m)},
-          {"safe_distance_m", obstacle.safe_distance_m}};
+  return {{"center_m", WriteVector(obstacle.center_m)}, {"safe_distance_m", obstacle.safe_distance_m}};
 }
 
 Json WriteHalfSpace(const WorkspaceHalfSpaceSpec& half_space) {
@@ -60,8 +58,7 @@ void WriteOptional(Json& object, const char* key, const std::optional<T>& value)
 }
 
 template <class Spec, class Write>
-void WriteOptionalArray(Json& object, const char* key, const std::optional<std::vector<Spec>>& specs,
-                        Write write) {
+void WriteOptionalArray(Json& object, const char* key, const std::optional<std::vector<Spec>>& specs, Write write) {
   if (!specs) return;
   Json array = Json::array();
   for (const Spec& spec : *specs) array.push_back(write(spec));
@@ -78,19 +75,16 @@ void WriteOptionalEnum(Json& object, const char* key, const std::optional<Enum>&
 
 std::optional<PlanConstraintsSpec> ReadPlanConstraints(const Field& field) {
   const ViolationCheckpoint checkpoint(field);
-  const ObjectReader object(field, {"image_margin_px", "min_depth_m", "obstacles", "workspace",
-                                    "max_linear_speed_mps", "max_angular_speed_radps"});
+  const ObjectReader object(field, {"image_margin_px", "min_depth_m", "obstacles", "workspace", "max_linear_speed_mps",
+                                    "max_angular_speed_radps"});
   if (!object.present()) return std::nullopt;
   PlanConstraintsSpec constraints;
-  constraints.image_margin_px =
-      ReadNumber(object.Optional("image_margin_px"), NumberRange::NonNegative());
+  constraints.image_margin_px = ReadNumber(object.Optional("image_margin_px"), NumberRange::NonNegative());
   constraints.min_depth_m = ReadNumber(object.Optional("min_depth_m"), NumberRange::NonNegative());
   constraints.obstacles = ReadArrayOf(object.Optional("obstacles"), ReadObstacle);
   constraints.workspace = ReadArrayOf(object.Optional("workspace"), ReadHalfSpace);
-  constraints.max_linear_speed_mps =
-      ReadNumber(object.Optional("max_linear_speed_mps"), NumberRange::Positive());
-  constraints.max_angular_speed_radps =
-      ReadNumber(object.Optional("max_angular_speed_radps"), NumberRange::Positive());
+  constraints.max_linear_speed_mps = ReadNumber(object.Optional("max_linear_speed_mps"), NumberRange::Positive());
+  constraints.max_angular_speed_radps = ReadNumber(object.Optional("max_angular_speed_radps"), NumberRange::Positive());
   return checkpoint.Checked(constraints);
 }
 
@@ -107,14 +101,13 @@ Json WritePlanConstraints(const PlanConstraintsSpec& constraints) {
 
 std::optional<PlannerSpec> ReadPlanner(const Field& field) {
   const ViolationCheckpoint checkpoint(field);
-  const ObjectReader object(field, {"method", "rotation_degree", "translation_degree", "objective",
-                                    "time_limit_ms", "sample_period_s", "horizon_steps"});
+  const ObjectReader object(field, {"method", "rotation_degree", "translation_degree", "objective", "time_limit_ms",
+                                    "sample_period_s", "horizon_steps"});
   if (!object.present()) return std::nullopt;
   PlannerSpec planner;
   planner.method = ReadEnum<PlannerMethod>(object.Optional("method"), kPlannerMethodNames);
   planner.rotation_degree = ReadSmallInt(object.Optional("rotation_degree"), 1, kMaxPolynomialDegree);
-  planner.translation_degree =
-      ReadSmallInt(object.Optional("translation_degree"), 1, kMaxPolynomialDegree);
+  planner.translation_degree = ReadSmallInt(object.Optional("translation_degree"), 1, kMaxPolynomialDegree);
   planner.objective = ReadEnum<PlannerObjective>(object.Optional("objective"), kPlannerObjectiveNames);
   planner.time_limit_ms = ReadNumber(object.Optional("time_limit_ms"), NumberRange::Positive());
   planner.sample_period_s = ReadNumber(object.Optional("sample_period_s"), NumberRange::Positive());

@@ -30,8 +30,7 @@ std::optional<Correspondence> ReadCorrespondence(const Field& field) {
 
 std::optional<PlanRequest> ReadPlanRequest(const Field& body) {
   const ViolationCheckpoint checkpoint(body);
-  const ObjectReader object(body, {"camera", "correspondences", "target_model", "scale",
-                                   "constraints", "planner"});
+  const ObjectReader object(body, {"camera", "correspondences", "target_model", "scale", "constraints", "planner"});
   if (!object.present()) return std::nullopt;
   PlanRequest request;
   EstimationProblem& problem = request.problem;
@@ -85,8 +84,7 @@ std::optional<double> ReadScale(const Field& field) {
   const ViolationCheckpoint checkpoint(field);
   const ObjectReader object(field, {"distance_m"});
   if (!object.present()) return std::nullopt;
-  const std::optional<double> distance_m =
-      ReadNumber(object.Required("distance_m"), NumberRange::Positive());
+  const std::optional<double> distance_m = ReadNumber(object.Required("distance_m"), NumberRange::Positive());
   if (!distance_m) return std::nullopt;
   return checkpoint.Checked(*distance_m);
 }
@@ -117,8 +115,7 @@ nlohmann::json EncodePlanRequest(const PlanRequest& request) {
     correspondences.push_back({{"initial", internal::WriteVector(problem.pixels_initial[i])},
                                {"desired", internal::WriteVector(problem.pixels_desired[i])}});
   }
-  Json body = {{"camera", internal::WriteCamera(problem.camera)},
-               {"correspondences", std::move(correspondences)}};
+  Json body = {{"camera", internal::WriteCamera(problem.camera)}, {"correspondences", std::move(correspondences)}};
   if (problem.target_model_desired_m) {
     Json points = Json::array();
     for (const Eigen::Vector3d& point : *problem.target_model_desired_m) {

@@ -1,12 +1,11 @@
 #include "vsplan/api/scenario_codec.h"
 
+#include <Eigen/LU>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <string>
 #include <utility>
-
-#include <Eigen/LU>
 
 #include "json_fields.h"
 #include "wire_objects.h"
@@ -36,13 +35,12 @@ std::optional<PixelNoise> ReadNoise(const Field& field) {
 std::optional<Eigen::Matrix3d> ReadRotation(const Field& field) {
   const std::optional<Eigen::Matrix3d> R = ReadMatrix3Rows(field);
   if (!R) return std::nullopt;
-  const double orthonormality_error =
-      (R->transpose() * *R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  const double orthonormality_error = (R->transpose() * *R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (!(orthonormality_error <= kOrthonormalityTolerance) || !(R->determinant() > 0.0)) {
     field.Report(error_codes::kInvalidValue,
                  "must be a rotation matrix (|R^T R - I| <= 1e-6 entrywise, det R = +1); "
-                 "|R^T R - I| = " + Json(orthonormality_error).dump() +
-                     ", det R = " + Json(R->determinant()).dump());
+                 "|R^T R - I| = " +
+                     Json(orthonormality_error).dump() + ", det R = " + Json(R->determinant()).dump());
     return std::nullopt;
   }
   return R;
@@ -71,8 +69,7 @@ std::optional<SyntheticScene> ReadScene(const ObjectReader& object) {
   const ViolationCheckpoint checkpoint(object.field());
   SyntheticScene scene;
   scene.camera_true = ReadCamera(object.Required("camera_true")).value_or(CameraIntrinsics{});
-  scene.camera_estimate =
-      ReadCamera(object.Optional("camera_estimate")).value_or(scene.camera_true);
+  scene.camera_estimate = ReadCamera(object.Optional("camera_estimate")).value_or(scene.camera_true);
   scene.points_initial_m =
       ReadArrayOf(object.Required("points_initial_m"), ReadVector3).value_or(std::vector<Eigen::Vector3d>{});
   ReadDesiredPose(object.Required("T_initial_desired"), &scene);
@@ -84,10 +81,9 @@ std::optional<SyntheticScene> ReadScene(const ObjectReader& object) {
 
 std::optional<Scenario> ReadScenario(const Field& document) {
   const ViolationCheckpoint checkpoint(document);
-  const ObjectReader object(document, {"name", "description", "camera_true", "camera_estimate",
-                                       "points_initial_m", "T_initial_desired", "noise_px", "scale",
-                                       "with_target_model", "constraints", "planner",
-                                       "straight_line_breaks"});
+  const ObjectReader object(
+      document, {"name", "description", "camera_true", "camera_estimate", "points_initial_m", "T_initial_desired",
+                 "noise_px", "scale", "with_target_model", "constraints", "planner", "straight_line_breaks"});
   if (!object.present()) return std::nullopt;
   Scenario scenario;
   scenario.name = ReadString(object.Required("name")).value_or("");

@@ -7,12 +7,11 @@
 
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 #include "vsplan/api/estimate_codec.h"
 #include "vsplan/api/json_error.h"
@@ -69,8 +68,7 @@ int RunSynth(const std::string& scenario_path) {
   if (!text) return FailToRead(scenario_path);
   const vsplan::api::ApiResult<vsplan::api::Scenario> scenario = vsplan::api::ParseScenario(*text);
   if (!scenario.ok()) return Fail(kInvalidInput, vsplan::api::EncodeApiErrors(scenario.errors()));
-  const vsplan::Result<vsplan::api::PlanRequest> request =
-      vsplan::api::RenderPlanRequest(scenario.value());
+  const vsplan::Result<vsplan::api::PlanRequest> request = vsplan::api::RenderPlanRequest(scenario.value());
   if (!request.ok()) return Fail(kCoreFailure, vsplan::api::EncodeCoreError(request.error()));
   PrintJson(std::cout, vsplan::api::EncodePlanRequest(request.value()));
   return kOk;
@@ -79,11 +77,9 @@ int RunSynth(const std::string& scenario_path) {
 int RunEstimate(const std::string& request_path) {
   const std::optional<std::string> text = ReadInput(request_path);
   if (!text) return FailToRead(request_path);
-  const vsplan::api::ApiResult<vsplan::api::PlanRequest> request =
-      vsplan::api::ParsePlanRequest(*text);
+  const vsplan::api::ApiResult<vsplan::api::PlanRequest> request = vsplan::api::ParsePlanRequest(*text);
   if (!request.ok()) return Fail(kInvalidInput, vsplan::api::EncodeApiErrors(request.errors()));
-  const vsplan::Result<vsplan::RelativePoseEstimate> estimate =
-      vsplan::EstimateRelativePose(request.value().problem);
+  const vsplan::Result<vsplan::RelativePoseEstimate> estimate = vsplan::EstimateRelativePose(request.value().problem);
   if (!estimate.ok()) return Fail(kCoreFailure, vsplan::api::EncodeCoreError(estimate.error()));
   PrintJson(std::cout, vsplan::api::EncodeEstimate(estimate.value()));
   return kOk;

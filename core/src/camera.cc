@@ -1,10 +1,9 @@
 #include "vsplan/core/camera.h"
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <string>
-
-#include <Eigen/SVD>
 
 #include "vsplan/core/result.h"
 #include "vsplan/core/rotation.h"
@@ -30,8 +29,7 @@ std::optional<Eigen::Vector2d> UnifiedCamera::Project(const Eigen::Vector3d& p_c
   const Eigen::Vector2d normalized = p_camera.head<2>() / denominator;
   if (jacobian != nullptr) {
     // d(x, y)/dP = (I_2x3 * D - (X, Y)^T dD/dP) / D^2 with dD/dP = e3^T + xi P^T / rho.
-    const Eigen::RowVector3d d_denominator =
-        Eigen::RowVector3d::UnitZ() + intrinsics_.xi * p_camera.transpose() / rho;
+    const Eigen::RowVector3d d_denominator = Eigen::RowVector3d::UnitZ() + intrinsics_.xi * p_camera.transpose() / rho;
     Eigen::Matrix<double, 2, 3> d_normalized = Eigen::Matrix<double, 2, 3>::Zero();
     d_normalized(0, 0) = 1.0 / denominator;
     d_normalized(1, 1) = 1.0 / denominator;
@@ -71,11 +69,11 @@ std::optional<Eigen::Vector2d> UnifiedCamera::LiftToVirtualPlane(const Eigen::Ve
   const Eigen::Vector2d normalized = PixelToNormalized(pixel);
   const double r2 = normalized.squaredNorm();
   const double xi = intrinsics_.xi;
-  const double delta_squared = 1.0 + (1.0 - xi * xi) * r2;         // Shen–Chesi (6)
-  const double gamma_denominator = 1.0 - xi * xi * r2;             // Shen–Chesi (5)
+  const double delta_squared = 1.0 + (1.0 - xi * xi) * r2;  // Shen–Chesi (6)
+  const double gamma_denominator = 1.0 - xi * xi * r2;      // Shen–Chesi (5)
   if (!(delta_squared > 0.0) || !(gamma_denominator > 0.0)) return std::nullopt;
   const double gamma = (1.0 + xi * std::sqrt(delta_squared)) / gamma_denominator;
-  return gamma * normalized;                                       // Shen–Chesi (4)
+  return gamma * normalized;  // Shen–Chesi (4)
 }
 
 Eigen::Vector2d UnifiedCamera::VirtualPlaneToPixel(const Eigen::Vector2d& virtual_point) const {

@@ -1,9 +1,8 @@
 #include "vsplan/core/essential.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Dense>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
@@ -61,8 +60,7 @@ Eigen::Matrix3d ProjectToEssential(const Eigen::Matrix3d& M) {
 
 }  // namespace
 
-std::vector<Eigen::Matrix3d> EightPointEssential(const std::vector<BearingPair>& pairs,
-                                                 const std::vector<int>& indices,
+std::vector<Eigen::Matrix3d> EightPointEssential(const std::vector<BearingPair>& pairs, const std::vector<int>& indices,
                                                  const Eigen::Matrix3d& conditioning_initial,
                                                  const Eigen::Matrix3d& conditioning_desired) {
   const int n = static_cast<int>(indices.size());

@@ -1,8 +1,7 @@
 #include "vsplan/core/homography.h"
 
-#include <cmath>
-
 #include <Eigen/Dense>
+#include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
@@ -27,8 +26,7 @@ Eigen::Matrix3d NormalizeHomography(const Eigen::Matrix3d& H, const std::vector<
 
 }  // namespace
 
-std::vector<Eigen::Matrix3d> DltHomography(const std::vector<BearingPair>& pairs,
-                                           const std::vector<int>& indices,
+std::vector<Eigen::Matrix3d> DltHomography(const std::vector<BearingPair>& pairs, const std::vector<int>& indices,
                                            const Eigen::Matrix3d& conditioning_initial,
                                            const Eigen::Matrix3d& conditioning_desired) {
   const int n = static_cast<int>(indices.size());
@@ -58,11 +56,9 @@ std::vector<Eigen::Matrix3d> DltHomography(const std::vector<BearingPair>& pairs
   return {NormalizeHomography(H, pairs, indices)};
 }
 
-double HomographyTransferErrorPx(const Eigen::Matrix3d& H, const Eigen::Matrix3d& H_inverse,
-                                 const BearingPair& pair) {
+double HomographyTransferErrorPx(const Eigen::Matrix3d& H, const Eigen::Matrix3d& H_inverse, const BearingPair& pair) {
   const double error_initial = AngleBetween(pair.initial, H * pair.desired) * pair.pixels_per_radian_initial;
-  const double error_desired =
-      AngleBetween(pair.desired, H_inverse * pair.initial) * pair.pixels_per_radian_desired;
+  const double error_desired = AngleBetween(pair.desired, H_inverse * pair.initial) * pair.pixels_per_radian_desired;
   // Each transfer error carries the noise of both views: halve the mean
   // square to express it as a distance in the joint image space (4-D), like
   // the Sampson error of the essential matrix.

@@ -1,9 +1,8 @@
 #include "vsplan/core/pnp.h"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Dense>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
@@ -31,22 +30,21 @@ RelativePose FromRodrigues(const cv::Mat& rvec, const cv::Mat& tvec) {
 }  // namespace
 
 std::vector<RelativePose> SolveP3p(const std::vector<Eigen::Vector2d>& virtual_initial,
-                                   const std::vector<Eigen::Vector3d>& model_desired,
-                                   const std::vector<int>& indices) {
+                                   const std::vector<Eigen::Vector3d>& model_desired, const std::vector<int>& indices) {
   std::vector<cv::Point2d> image;
   std::vector<cv::Point3d> object;
   ToOpenCv(virtual_initial, model_desired, indices, &image, &object);
   std::vector<cv::Mat> rvecs, tvecs;
-  const int count = cv::solveP3P(object, image, cv::Mat::eye(3, 3, CV_64F), cv::noArray(), rvecs, tvecs,
-                                 cv::SOLVEPNP_AP3P);
+  const int count =
+      cv::solveP3P(object, image, cv::Mat::eye(3, 3, CV_64F), cv::noArray(), rvecs, tvecs, cv::SOLVEPNP_AP3P);
   std::vector<RelativePose> poses;
   for (int k = 0; k < count; ++k) poses.push_back(FromRodrigues(rvecs[k], tvecs[k]));
   return poses;
 }
 
 std::optional<RelativePose> SolvePnp(const std::vector<Eigen::Vector2d>& virtual_initial,
-                                     const std::vector<Eigen::Vector3d>& model_desired,
-                                     const std::vector<int>& indices, bool planar_model) {
+                                     const std::vector<Eigen::Vector3d>& model_desired, const std::vector<int>& indices,
+                                     bool planar_model) {
   std::vector<cv::Point2d> image;
   std::vector<cv::Point3d> object;
   ToOpenCv(virtual_initial, model_desired, indices, &image, &object);

@@ -1,5 +1,6 @@
 #include "vsplan/core/pose_estimation.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -7,8 +8,6 @@
 #include <set>
 #include <string>
 #include <utility>
-
-#include <Eigen/Dense>
 
 #include "vsplan/core/essential.h"
 #include "vsplan/core/homography.h"
@@ -23,10 +22,14 @@ namespace vsplan {
 
 const char* EstimationMethodName(EstimationMethod method) {
   switch (method) {
-    case EstimationMethod::kEssential: return "essential";
-    case EstimationMethod::kHomography: return "homography";
-    case EstimationMethod::kPureRotation: return "pure_rotation";
-    case EstimationMethod::kPnp: return "pnp";
+    case EstimationMethod::kEssential:
+      return "essential";
+    case EstimationMethod::kHomography:
+      return "homography";
+    case EstimationMethod::kPureRotation:
+      return "pure_rotation";
+    case EstimationMethod::kPnp:
+      return "pnp";
   }
   return "unknown";
 }
@@ -63,8 +66,8 @@ std::optional<Error> ValidatePixel(const UnifiedCamera& camera, const Eigen::Vec
                                                       std::to_string(camera.intrinsics().height) + " image");
   }
   if (!camera.BackProject(pixel)) {
-    return MakeError(ErrorCode::kPixelNotBackProjectable, where + " pixel lies outside the image disk of xi = " +
-                                                              std::to_string(camera.xi()));
+    return MakeError(ErrorCode::kPixelNotBackProjectable,
+                     where + " pixel lies outside the image disk of xi = " + std::to_string(camera.xi()));
   }
   return std::nullopt;
 }
@@ -222,9 +225,7 @@ std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, cons
 
 std::optional<ModelFit> FitPlane(const std::vector<BearingPair>& pairs, const Conditioning& c,
                                  const EstimationOptions& options) {
-  const auto fit = [&](const std::vector<int>& indices) {
-    return DltHomography(pairs, indices, c.initial, c.desired);
-  };
+  const auto fit = [&](const std::vector<int>& indices) { return DltHomography(pairs, indices, c.initial, c.desired); };
   const auto residual = [&](const Eigen::Matrix3d& H, int i) {
     return HomographyTransferErrorPx(H, H.inverse(), pairs[i]);
   };
@@ -258,8 +259,8 @@ CheiralityVotes CountInFront(const RelativePose& pose, const std::vector<Bearing
   for (size_t i = 0; i < pairs.size(); ++i) {
     if (!inliers[i]) continue;
     const Triangulation tri = TriangulateMidpoint(pose, pairs[i]);
-    const double parallax_px = AngleBetween(pairs[i].initial, pose.R_initial_desired * pairs[i].desired) *
-                               pairs[i].pixels_per_radian_initial;
+    const double parallax_px =
+        AngleBetween(pairs[i].initial, pose.R_initial_desired * pairs[i].desired) * pairs[i].pixels_per_radian_initial;
     const bool front = !tri.parallel && tri.depth_initial > 0.0 && tri.depth_desired > 0.0;
     if (parallax_px < kMinCheiralityParallaxPx) {
       votes.kept[i] = true;
@@ -288,8 +289,7 @@ struct Candidate {
 // Cheirality (Hartley & Zisserman §9.6.3): keep the candidate with the most
 // inliers in front of both cameras; the inliers become those points.
 Result<LinearEstimate> ChooseByCheirality(const std::vector<Candidate>& candidates,
-                                          const std::vector<BearingPair>& pairs, const ModelFit& fit,
-                                          int min_points) {
+                                          const std::vector<BearingPair>& pairs, const ModelFit& fit, int min_points) {
   int best_count = -1;
   int best_behind = 0;
   double best_preference = -std::numeric_limits<double>::infinity();
@@ -310,8 +310,8 @@ Result<LinearEstimate> ChooseByCheirality(const std::vector<Candidate>& candidat
   if (best_count <= 0 || best_count <= kMinInFrontShare * (best_count + best_behind) || kept < min_points) {
     return MakeError(ErrorCode::kNoSolutionInFront,
                      "no " + std::string(EstimationMethodName(fit.method)) + " decomposition puts the points in " +
-                         "front of both cameras (best: " + std::to_string(std::max(best_count, 0)) +
-                         " in front, " + std::to_string(best_behind) + " behind)");
+                         "front of both cameras (best: " + std::to_string(std::max(best_count, 0)) + " in front, " +
+                         std::to_string(best_behind) + " behind)");
   }
   for (const auto& [count, candidate] : scored) {
     if (count == best_count && (candidate->pose.R_initial_desired - best.pose.R_initial_desired).norm() > 1e-9) {
@@ -364,10 +364,14 @@ LinearEstimate PoseFromRotation(const ModelFit& fit, const std::vector<BearingPa
 
 int MinInliers(EstimationMethod method) {
   switch (method) {
-    case EstimationMethod::kEssential: return kMinCorrespondencesEssential;
-    case EstimationMethod::kHomography: return kMinCorrespondencesPlanar;
-    case EstimationMethod::kPnp: return kMinCorrespondencesPnp;
-    case EstimationMethod::kPureRotation: return kMinCorrespondencesPlanar;
+    case EstimationMethod::kEssential:
+      return kMinCorrespondencesEssential;
+    case EstimationMethod::kHomography:
+      return kMinCorrespondencesPlanar;
+    case EstimationMethod::kPnp:
+      return kMinCorrespondencesPnp;
+    case EstimationMethod::kPureRotation:
+      return kMinCorrespondencesPlanar;
   }
   return kMinCorrespondencesEssential;
 }
@@ -388,10 +392,14 @@ std::vector<ModelFit> UsableFits(const std::vector<std::optional<ModelFit>>& fit
 
 Result<LinearEstimate> LinearFromFit(const ModelFit& fit, const std::vector<BearingPair>& pairs) {
   switch (fit.method) {
-    case EstimationMethod::kEssential: return PoseFromEssential(fit, pairs);
-    case EstimationMethod::kHomography: return PoseFromHomography(fit, pairs);
-    case EstimationMethod::kPureRotation: return PoseFromRotation(fit, pairs);
-    case EstimationMethod::kPnp: break;
+    case EstimationMethod::kEssential:
+      return PoseFromEssential(fit, pairs);
+    case EstimationMethod::kHomography:
+      return PoseFromHomography(fit, pairs);
+    case EstimationMethod::kPureRotation:
+      return PoseFromRotation(fit, pairs);
+    case EstimationMethod::kPnp:
+      break;
   }
   return MakeError(ErrorCode::kDegenerateGeometry, "no two-view model applies");
 }
@@ -462,9 +470,9 @@ std::vector<bool> ReclassifyInliers(const UnifiedCamera& camera, const Estimatio
                                     const TwoViewState& state, double threshold_px) {
   std::vector<bool> inliers(problem.pixels_initial.size());
   for (size_t i = 0; i < inliers.size(); ++i) {
-    const Eigen::Vector4d r = TwoViewResidual(camera, state.R_initial_desired, state.t_initial_desired,
-                                              state.points_initial[i], problem.pixels_initial[i],
-                                              problem.pixels_desired[i]);
+    const Eigen::Vector4d r =
+        TwoViewResidual(camera, state.R_initial_desired, state.t_initial_desired, state.points_initial[i],
+                        problem.pixels_initial[i], problem.pixels_desired[i]);
     inliers[i] = r.allFinite() && r.norm() / std::sqrt(2.0) < threshold_px;
   }
   return inliers;
@@ -475,8 +483,7 @@ std::vector<bool> ReclassifyInliers(const UnifiedCamera& camera, const Estimatio
 // changes: a poor linear estimate from weak geometry rejects good points,
 // which the refined model takes back. Returns the total LM iterations.
 int RefineAndReclassify(const UnifiedCamera& camera, const EstimationProblem& problem,
-                        const std::vector<BearingPair>& pairs, TranslationModel model,
-                        const EstimationOptions& options,
+                        const std::vector<BearingPair>& pairs, TranslationModel model, const EstimationOptions& options,
                         TwoViewState* state, std::vector<bool>* inliers) {
   constexpr int kMaxRounds = 3;
   const bool has_depth = model != TranslationModel::kZero;
@@ -512,17 +519,23 @@ struct TwoViewCandidate {
 
 GricModel GricModelOf(EstimationMethod method) {
   switch (method) {
-    case EstimationMethod::kPureRotation: return kGricRotation;
-    case EstimationMethod::kHomography: return kGricHomography;
-    default: return kGricEssential;
+    case EstimationMethod::kPureRotation:
+      return kGricRotation;
+    case EstimationMethod::kHomography:
+      return kGricHomography;
+    default:
+      return kGricEssential;
   }
 }
 
 TranslationModel RefinementModel(EstimationMethod method) {
   switch (method) {
-    case EstimationMethod::kPureRotation: return TranslationModel::kZero;
-    case EstimationMethod::kHomography: return TranslationModel::kPlanar;
-    default: return TranslationModel::kUnitNorm;
+    case EstimationMethod::kPureRotation:
+      return TranslationModel::kZero;
+    case EstimationMethod::kHomography:
+      return TranslationModel::kPlanar;
+    default:
+      return TranslationModel::kUnitNorm;
   }
 }
 
@@ -541,8 +554,8 @@ Eigen::Vector3d FitPlaneThroughOrigin(const std::vector<Eigen::Vector3d>& points
 }
 
 TwoViewCandidate RefineFrom(const UnifiedCamera& camera, const EstimationProblem& problem,
-                            const std::vector<BearingPair>& pairs, const ModelFit& fit,
-                            const LinearEstimate* linear, const EstimationOptions& options) {
+                            const std::vector<BearingPair>& pairs, const ModelFit& fit, const LinearEstimate* linear,
+                            const EstimationOptions& options) {
   TwoViewCandidate candidate;
   candidate.fit = fit;
   candidate.linear = *linear;
@@ -552,7 +565,8 @@ TwoViewCandidate RefineFrom(const UnifiedCamera& camera, const EstimationProblem
   if (model == TranslationModel::kPlanar) {
     candidate.state.plane_initial = FitPlaneThroughOrigin(candidate.state.points_initial, candidate.inliers);
     for (size_t i = 0; i < pairs.size(); ++i) {
-      if (candidate.inliers[i]) candidate.state.points_initial[i] = pairs[i].initial / candidate.state.plane_initial.dot(pairs[i].initial);
+      if (candidate.inliers[i])
+        candidate.state.points_initial[i] = pairs[i].initial / candidate.state.plane_initial.dot(pairs[i].initial);
     }
   }
   candidate.start = candidate.state;
@@ -608,7 +622,8 @@ Result<TwoViewCandidate> BuildCandidate(const UnifiedCamera& camera, const Estim
   const std::vector<LinearEstimate> starts = LinearStarts(fit, pairs, &first_error);
   if (starts.empty()) return *first_error;
   std::vector<TwoViewCandidate> refined;
-  for (const LinearEstimate& start : starts) refined.push_back(RefineFrom(camera, problem, pairs, fit, &start, options));
+  for (const LinearEstimate& start : starts)
+    refined.push_back(RefineFrom(camera, problem, pairs, fit, &start, options));
   size_t best = 0;
   for (size_t k = 1; k < refined.size(); ++k) {
     if (refined[k].msac < refined[best].msac) best = k;
@@ -616,9 +631,12 @@ Result<TwoViewCandidate> BuildCandidate(const UnifiedCamera& camera, const Estim
   TwoViewCandidate chosen = std::move(refined[best]);
   if (chosen.linear.alternative) {
     for (size_t k = 0; k < refined.size(); ++k) {
-      const bool is_other = k != best && (refined[k].linear.pose.R_initial_desired -
-                                          chosen.linear.alternative->R_initial_desired).norm() < 1e-12;
-      if (is_other) chosen.linear.alternative = RelativePose{refined[k].state.R_initial_desired, refined[k].state.t_initial_desired};
+      const bool is_other =
+          k != best &&
+          (refined[k].linear.pose.R_initial_desired - chosen.linear.alternative->R_initial_desired).norm() < 1e-12;
+      if (is_other)
+        chosen.linear.alternative =
+            RelativePose{refined[k].state.R_initial_desired, refined[k].state.t_initial_desired};
     }
   }
   return chosen;
@@ -656,8 +674,8 @@ RelativePoseEstimate ToEstimate(const UnifiedCamera& camera, const EstimationPro
   FillInliers(candidate.inliers, &estimate);
   const std::vector<int> indices = InlierIndices(candidate.inliers);
   const TwoViewState& start = candidate.start;
-  const Rms linear_rms = ReprojectionRms(camera, problem, start.R_initial_desired, start.t_initial_desired,
-                                         start.points_initial, indices);
+  const Rms linear_rms =
+      ReprojectionRms(camera, problem, start.R_initial_desired, start.t_initial_desired, start.points_initial, indices);
   estimate.linear_rms_initial_px = linear_rms.initial;
   estimate.linear_rms_desired_px = linear_rms.desired;
   TwoViewState& state = candidate.state;
@@ -692,14 +710,15 @@ Result<RelativePoseEstimate> EstimateFromTwoViews(const UnifiedCamera& camera, c
   }
   const Conditioning conditioning{VirtualPlaneConditioning(bearings_initial),
                                   VirtualPlaneConditioning(bearings_desired)};
-  const std::vector<ModelFit> fits = UsableFits(
-      {FitEssential(pairs, conditioning, options), FitPlane(pairs, conditioning, options),
-       FitPureRotation(pairs, options)});
+  const std::vector<ModelFit> fits =
+      UsableFits({FitEssential(pairs, conditioning, options), FitPlane(pairs, conditioning, options),
+                  FitPureRotation(pairs, options)});
   const int n = static_cast<int>(pairs.size());
   if (n < kMinCorrespondencesEssential && !ExplainsAll(fits, pairs, options)) {
     return MakeError(ErrorCode::kTooFewCorrespondences,
-                     std::to_string(n) + " correspondences are not all explained by a plane or a pure rotation; a "
-                                         "general scene needs at least " +
+                     std::to_string(n) +
+                         " correspondences are not all explained by a plane or a pure rotation; a "
+                         "general scene needs at least " +
                          std::to_string(kMinCorrespondencesEssential));
   }
   if (fits.empty()) {
@@ -769,9 +788,8 @@ Result<RelativePoseEstimate> EstimateFromTargetModel(const UnifiedCamera& camera
   const auto residual = [&](const RelativePose& pose, int k) {
     return PnpReprojectionErrorPx(camera, pose, model[liftable[k]], problem.pixels_initial[liftable[k]]);
   };
-  const auto ransac =
-      Ransac<RelativePose>(static_cast<int>(liftable.size()), 3, solve, residual,
-                           ToRansacOptions(options, options.ransac_threshold_px));
+  const auto ransac = Ransac<RelativePose>(static_cast<int>(liftable.size()), 3, solve, residual,
+                                           ToRansacOptions(options, options.ransac_threshold_px));
   std::vector<int> inlier_indices;
   if (ransac) {
     for (size_t k = 0; k < liftable.size(); ++k) {
@@ -794,8 +812,8 @@ Result<RelativePoseEstimate> EstimateFromTargetModel(const UnifiedCamera& camera
   std::vector<bool> inliers(n, false);
   for (int i : inlier_indices) inliers[i] = true;
   FillInliers(inliers, &estimate);
-  const Rms linear_rms = ReprojectionRms(camera, problem, pose.R_initial_desired, pose.t_initial_desired,
-                                         points_of(pose), inlier_indices);
+  const Rms linear_rms =
+      ReprojectionRms(camera, problem, pose.R_initial_desired, pose.t_initial_desired, points_of(pose), inlier_indices);
   estimate.linear_rms_initial_px = linear_rms.initial;
   estimate.linear_rms_desired_px = linear_rms.desired;
   if (options.refine) {
@@ -836,8 +854,7 @@ std::optional<Error> ValidateEstimationProblem(const EstimationProblem& problem)
   if (problem.target_model_desired_m) {
     if (auto error = ValidateTargetModel(*problem.target_model_desired_m, problem.pixels_initial.size())) return error;
   }
-  if (problem.camera_distance_m &&
-      (!std::isfinite(*problem.camera_distance_m) || *problem.camera_distance_m <= 0.0)) {
+  if (problem.camera_distance_m && (!std::isfinite(*problem.camera_distance_m) || *problem.camera_distance_m <= 0.0)) {
     return MakeError(ErrorCode::kInvalidScale, "scale.distance_m must be a finite positive number of metres");
   }
   return std::nullopt;

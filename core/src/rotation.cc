@@ -1,9 +1,8 @@
 #include "vsplan/core/rotation.h"
 
-#include <cmath>
-
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <cmath>
 
 namespace vsplan {
 
@@ -38,8 +37,7 @@ Eigen::Matrix3d NearestRotation(const Eigen::Matrix3d& M) {
 }
 
 Eigen::Matrix<double, 3, 2> TangentBasis(const Eigen::Vector3d& n) {
-  const Eigen::Vector3d seed =
-      std::abs(n.x()) < 0.6 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d seed = std::abs(n.x()) < 0.6 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   Eigen::Matrix<double, 3, 2> basis;
   basis.col(0) = n.cross(seed).normalized();
   basis.col(1) = n.cross(basis.col(0));

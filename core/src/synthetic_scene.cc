@@ -1,5 +1,7 @@
 #include "vsplan/core/synthetic_scene.h"
 
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,9 +9,6 @@
 #include <numbers>
 #include <random>
 #include <string>
-
-#include <Eigen/Geometry>
-#include <Eigen/SVD>
 
 #include "vsplan/core/result.h"
 #include "vsplan/core/rotation_only.h"
@@ -47,9 +46,7 @@ class NoiseSource {
   }
 
  private:
-  double Draw() {
-    return distribution_ == NoiseDistribution::kUniform ? uniform_(engine_) : gaussian_(engine_);
-  }
+  double Draw() { return distribution_ == NoiseDistribution::kUniform ? uniform_(engine_) : gaussian_(engine_); }
 
   NoiseDistribution distribution_;
   double magnitude_;
@@ -59,8 +56,8 @@ class NoiseSource {
 };
 
 // The noisy pixel of point `index` in one view, or the error naming the point.
-Result<Eigen::Vector2d> RenderPixel(const UnifiedCamera& camera, const Eigen::Vector3d& p_camera,
-                                    std::size_t index, const char* view, NoiseSource& noise) {
+Result<Eigen::Vector2d> RenderPixel(const UnifiedCamera& camera, const Eigen::Vector3d& p_camera, std::size_t index,
+                                    const char* view, NoiseSource& noise) {
   const std::optional<Eigen::Vector2d> clean = camera.Project(p_camera);
   if (!clean) {
     return Error{ErrorCode::kPixelNotBackProjectable,
@@ -133,8 +130,7 @@ CameraIntrinsics RandomCamera(std::mt19937_64& rng, const RandomSceneOptions& op
 
 // Calibration error: fx, fy scaled by (1 + e), e uniform in [-max, max]; the
 // principal point moved by up to max * 0.2 * fx (resp. fy); xi exact.
-CameraIntrinsics PerturbCamera(std::mt19937_64& rng, const CameraIntrinsics& truth,
-                               double max_error) {
+CameraIntrinsics PerturbCamera(std::mt19937_64& rng, const CameraIntrinsics& truth, double max_error) {
   CameraIntrinsics estimate = truth;
   estimate.fx = truth.fx * (1.0 + Uniform(rng, -max_error, max_error));
   estimate.fy = truth.fy * (1.0 + Uniform(rng, -max_error, max_error));
@@ -149,8 +145,7 @@ PixelNoise RandomNoise(std::mt19937_64& rng, std::uint64_t scene_seed, double ma
   noise.seed = MixSeed(scene_seed);
   if (Bernoulli(rng, 0.1)) return noise;
   noise.magnitude_px = Uniform(rng, 0.0, max_noise_px);
-  noise.distribution =
-      noise.magnitude_px > 0.0 ? NoiseDistribution::kGaussian : NoiseDistribution::kNone;
+  noise.distribution = noise.magnitude_px > 0.0 ? NoiseDistribution::kGaussian : NoiseDistribution::kNone;
   return noise;
 }
 
@@ -166,8 +161,7 @@ struct TargetDraw {
 // disk).
 double HalfFieldOfView(const UnifiedCamera& camera) {
   const CameraIntrinsics& c = camera.intrinsics();
-  const Eigen::Vector2d edges[] = {
-      {c.cx, -0.5}, {c.cx, c.height - 0.5}, {-0.5, c.cy}, {c.width - 0.5, c.cy}};
+  const Eigen::Vector2d edges[] = {{c.cx, -0.5}, {c.cx, c.height - 0.5}, {-0.5, c.cy}, {c.width - 0.5, c.cy}};
   double smallest = 0.5 * std::numbers::pi;
   for (const Eigen::Vector2d& edge : edges) {
     if (const std::optional<Eigen::Vector3d> ray = camera.BackProject(edge))
@@ -183,15 +177,13 @@ double HalfFieldOfView(const UnifiedCamera& camera) {
 // so that the target covers a good part of the image of a wide camera too
 // (a fixed 0.3 D covers ~10 % of the width of a 160-degree fisheye), and never
 // less than the 0.3 D of a narrow one.
-TargetDraw RandomTarget(std::mt19937_64& rng, int num_points, bool planar,
-                        double half_field_of_view) {
+TargetDraw RandomTarget(std::mt19937_64& rng, int num_points, bool planar, double half_field_of_view) {
   TargetDraw target;
   target.distance = Uniform(rng, 0.5, 1.5);
   target.center_initial = Eigen::Vector3d(0.0, 0.0, target.distance);
   const double cover = Uniform(rng, 0.35, 0.6);
   const double lateral =
-      target.distance *
-      std::max(0.15, cover * std::tan(std::min(half_field_of_view, 45.0 * kRadiansPerDegree)));
+      target.distance * std::max(0.15, cover * std::tan(std::min(half_field_of_view, 45.0 * kRadiansPerDegree)));
   const double depth = 0.15 * target.distance;
   Eigen::Matrix3d plane_frame = Eigen::Matrix3d::Identity();  // columns: u1, u2, normal
   if (planar) {
@@ -250,8 +242,7 @@ PoseDraw RandomDesiredPose(std::mt19937_64& rng, const TargetDraw& target, bool 
   const double roll = Uniform(rng, -60.0, 60.0) * kRadiansPerDegree;
   const double pitch = Uniform(rng, -5.0, 5.0) * kRadiansPerDegree;
   const double yaw = Uniform(rng, -5.0, 5.0) * kRadiansPerDegree;
-  pose.R_initial_desired = LookAt(forward) *
-                           Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+  pose.R_initial_desired = LookAt(forward) * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
                            Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()).toRotationMatrix() *
                            Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()).toRotationMatrix();
   return pose;
@@ -270,8 +261,8 @@ constexpr double kMaxPlaneViewingAngleDeg = 75.0;
 constexpr int kMaxAttempts = 1000;
 
 bool InsideWithBorder(const CameraIntrinsics& camera, const Eigen::Vector2d& pixel, double border) {
-  return pixel.x() >= border - 0.5 && pixel.y() >= border - 0.5 &&
-         pixel.x() <= camera.width - 0.5 - border && pixel.y() <= camera.height - 0.5 - border;
+  return pixel.x() >= border - 0.5 && pixel.y() >= border - 0.5 && pixel.x() <= camera.width - 0.5 - border &&
+         pixel.y() <= camera.height - 0.5 - border;
 }
 
 bool SeenWell(const UnifiedCamera& camera, const Eigen::Vector3d& p_camera, double border) {
@@ -330,13 +321,11 @@ bool HasParallax(const UnifiedCamera& camera, const TargetDraw& target, const Po
   return std::sqrt(sum_squared / static_cast<double>(pairs.size())) >= kMinParallaxPx;
 }
 
-bool Acceptable(const UnifiedCamera& camera, double border, const TargetDraw& target,
-                const PoseDraw& pose) {
+bool Acceptable(const UnifiedCamera& camera, double border, const TargetDraw& target, const PoseDraw& pose) {
   const Eigen::Matrix3d R_desired_initial = pose.R_initial_desired.transpose();
   for (const Eigen::Vector3d& p_initial : target.points_initial) {
     if (!SeenWell(camera, p_initial, border)) return false;
-    if (!SeenWell(camera, R_desired_initial * (p_initial - pose.t_initial_desired_m), border))
-      return false;
+    if (!SeenWell(camera, R_desired_initial * (p_initial - pose.t_initial_desired_m), border)) return false;
   }
   return WellConditioned(target, pose) && HasParallax(camera, target, pose);
 }
@@ -370,13 +359,11 @@ Result<EstimationProblem> RenderEstimationProblem(const SyntheticScene& scene) {
 }
 
 SyntheticScene GenerateRandomScene(std::uint64_t seed, const RandomSceneOptions& options) {
-  VSPLAN_CHECK(options.min_points >= kMinCorrespondencesPlanar &&
-               options.min_points <= options.max_points);
+  VSPLAN_CHECK(options.min_points >= kMinCorrespondencesPlanar && options.min_points <= options.max_points);
   VSPLAN_CHECK(options.planar_probability >= 0.0 && options.planar_probability <= 1.0);
-  VSPLAN_CHECK(options.pure_rotation_probability >= 0.0 &&
-               options.pure_rotation_probability <= 1.0);
-  VSPLAN_CHECK(options.max_xi >= 0.0 && options.max_noise_px >= 0.0 &&
-               options.max_focal_error >= 0.0 && options.max_focal_error < 1.0);
+  VSPLAN_CHECK(options.pure_rotation_probability >= 0.0 && options.pure_rotation_probability <= 1.0);
+  VSPLAN_CHECK(options.max_xi >= 0.0 && options.max_noise_px >= 0.0 && options.max_focal_error >= 0.0 &&
+               options.max_focal_error < 1.0);
 
   std::mt19937_64 rng(seed);
   SyntheticScene scene;
@@ -395,8 +382,7 @@ SyntheticScene GenerateRandomScene(std::uint64_t seed, const RandomSceneOptions&
   const bool pure_rotation = Bernoulli(rng, options.pure_rotation_probability);
   const int min_points = planar || pure_rotation
                              ? options.min_points
-                             : std::min(options.max_points,
-                                        std::max(options.min_points, kMinCorrespondencesEssential));
+                             : std::min(options.max_points, std::max(options.min_points, kMinCorrespondencesEssential));
   const int num_points = std::uniform_int_distribution<int>(min_points, options.max_points)(rng);
   const double half_field_of_view = HalfFieldOfView(camera);
   for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
@@ -428,8 +414,7 @@ double RotationErrorDeg(const Eigen::Matrix3d& R_a, const Eigen::Matrix3d& R_b) 
 
 double DirectionErrorDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   // A zero vector has no direction: NaN, which fails every comparison.
-  if (a.squaredNorm() == 0.0 || b.squaredNorm() == 0.0)
-    return std::numeric_limits<double>::quiet_NaN();
+  if (a.squaredNorm() == 0.0 || b.squaredNorm() == 0.0) return std::numeric_limits<double>::quiet_NaN();
   return std::atan2(a.cross(b).norm(), a.dot(b)) / kRadiansPerDegree;
 }
 

@@ -1,8 +1,7 @@
 #include "vsplan/core/two_view_geometry.h"
 
-#include <cmath>
-
 #include <Eigen/Dense>
+#include <cmath>
 
 namespace vsplan {
 

@@ -1,10 +1,9 @@
 #include "vsplan/core/two_view_refinement.h"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <limits>
 #include <optional>
-
-#include <Eigen/Dense>
 
 #include "levenberg_marquardt.h"
 #include "vsplan/core/rotation.h"
@@ -32,8 +31,8 @@ void Damp(Matrix* normal_matrix, double damping) {
 }
 
 struct PointBlock {
-  Eigen::Matrix3d V = Eigen::Matrix3d::Identity();  // J_point^T J_point
-  CameraPointMatrix W;                                // J_camera^T J_point
+  Eigen::Matrix3d V = Eigen::Matrix3d::Identity();     // J_point^T J_point
+  CameraPointMatrix W;                                 // J_camera^T J_point
   Eigen::Vector3d gradient = Eigen::Vector3d::Zero();  // -J_point^T r
 };
 
@@ -45,8 +44,8 @@ struct NormalBlocks {
 };
 
 struct TwoViewStep {
-  CameraVector camera;               // rotation (3), translation tangent (0 or 2), plane (0 or 3)
-  std::vector<PointVector> points;   // 2 (ray tangent) or 3 each
+  CameraVector camera;              // rotation (3), translation tangent (0 or 2), plane (0 or 3)
+  std::vector<PointVector> points;  // 2 (ray tangent) or 3 each
 };
 
 class TwoViewProblem {
@@ -125,7 +124,8 @@ class TwoViewProblem {
       }
       const Eigen::Vector3d g = point.normalized();
       const Eigen::Vector3d ray = (g + TangentBasis(g) * step.points[j]).normalized();
-      next.points_initial[j] = model_ == TranslationModel::kZero ? ray : Eigen::Vector3d(ray / next.plane_initial.dot(ray));
+      next.points_initial[j] =
+          model_ == TranslationModel::kZero ? ray : Eigen::Vector3d(ray / next.plane_initial.dot(ray));
     }
     return next;
   }
@@ -162,9 +162,9 @@ class TwoViewProblem {
         blocks.valid = false;
         return blocks;
       }
-      const Eigen::Vector4d r = TwoViewResidual(*observations_.camera, state.R_initial_desired,
-                                                state.t_initial_desired, point, (*observations_.pixels_initial)[j],
-                                                (*observations_.pixels_desired)[j]);
+      const Eigen::Vector4d r =
+          TwoViewResidual(*observations_.camera, state.R_initial_desired, state.t_initial_desired, point,
+                          (*observations_.pixels_initial)[j], (*observations_.pixels_desired)[j]);
       ResidualCameraMatrix J_camera(4, camera_dof);
       J_camera.leftCols(3) = J.leftCols(3);
       if (camera_dof >= 5) J_camera.middleCols(3, 2) = J.middleCols(3, 3) * translation_basis;
@@ -198,9 +198,12 @@ class TwoViewProblem {
   // Rotation 3, translation tangent 2 (not for kZero), plane 3 (kPlanar).
   int CameraDof() const {
     switch (model_) {
-      case TranslationModel::kZero: return 3;
-      case TranslationModel::kUnitNorm: return 5;
-      case TranslationModel::kPlanar: return 8;
+      case TranslationModel::kZero:
+        return 3;
+      case TranslationModel::kUnitNorm:
+        return 5;
+      case TranslationModel::kPlanar:
+        return 8;
     }
     return 5;
   }

@@ -11,13 +11,9 @@
 
 namespace vsplan::api::test_support {
 
-inline std::filesystem::path ScenarioDirectory() {
-  return std::filesystem::path(VSPLAN_TEST_DATA_DIR) / "scenarios";
-}
+inline std::filesystem::path ScenarioDirectory() { return std::filesystem::path(VSPLAN_TEST_DATA_DIR) / "scenarios"; }
 
-inline std::filesystem::path ScenarioPath(const std::string& name) {
-  return ScenarioDirectory() / (name + ".json");
-}
+inline std::filesystem::path ScenarioPath(const std::string& name) { return ScenarioDirectory() / (name + ".json"); }
 
 // Every *.json file in the scenario directory, sorted.
 inline std::vector<std::filesystem::path> AllScenarioPaths() {

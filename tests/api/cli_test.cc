@@ -1,6 +1,7 @@
 // Runs the built `vsplan` binary (VSPLAN_CLI_PATH) as a user would, in a
 // temporary directory, and checks exit codes and printed JSON.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,11 +10,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "api_test_support.h"
 #include "vsplan/api/request_codec.h"
@@ -62,8 +61,7 @@ class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string test_name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    directory_ = fs::temp_directory_path() /
-                 ("vsplan_cli_test_" + std::to_string(::getpid()) + "_" + test_name);
+    directory_ = fs::temp_directory_path() / ("vsplan_cli_test_" + std::to_string(::getpid()) + "_" + test_name);
     fs::create_directories(directory_);
   }
   void TearDown() override { fs::remove_all(directory_); }
@@ -72,8 +70,8 @@ class CliTest : public ::testing::Test {
   CliRun Run(const std::string& arguments, const fs::path& input = "/dev/null") const {
     const fs::path out = directory_ / "stdout";
     const fs::path err = directory_ / "stderr";
-    const std::string command = Quote(VSPLAN_CLI_PATH) + " " + arguments + " < " + Quote(input) +
-                                " > " + Quote(out) + " 2> " + Quote(err);
+    const std::string command =
+        Quote(VSPLAN_CLI_PATH) + " " + arguments + " < " + Quote(input) + " > " + Quote(out) + " 2> " + Quote(err);
     const int status = std::system(command.c_str());
     CliRun run;
     run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -1,10 +1,10 @@
 #include "vsplan/api/estimate_codec.h"
 
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 namespace vsplan::api {
 namespace {
@@ -23,7 +23,7 @@ RelativePoseEstimate SampleEstimate() {
   RelativePoseEstimate estimate;
   estimate.method = EstimationMethod::kHomography;
   estimate.R_initial_desired << 0.0, -1.0, 0.0,  //
-      1.0, 0.0, 0.0,                              //
+      1.0, 0.0, 0.0,                             //
       0.0, 0.0, 1.0;
   estimate.t_initial_desired = Eigen::Vector3d(0.1, -0.2, 1.0 / 3.0);
   estimate.metric = true;
@@ -40,10 +40,9 @@ RelativePoseEstimate SampleEstimate() {
 
 TEST(EstimateCodecTest, WritesExactlyTheDocumentedKeys) {
   const json body = EncodeEstimate(SampleEstimate());
-  EXPECT_EQ(Keys(body), (std::set<std::string>{
-                            "method", "R_initial_desired", "t_initial_desired", "scale", "has_depth",
-                            "points_initial", "inliers", "num_inliers", "reprojection_rms_px",
-                            "linear_reprojection_rms_px", "refinement_iterations", "ambiguous"}));
+  EXPECT_EQ(Keys(body), (std::set<std::string>{"method", "R_initial_desired", "t_initial_desired", "scale", "has_depth",
+                                               "points_initial", "inliers", "num_inliers", "reprojection_rms_px",
+                                               "linear_reprojection_rms_px", "refinement_iterations", "ambiguous"}));
   EXPECT_EQ(Keys(body["reprojection_rms_px"]), (std::set<std::string>{"initial", "desired"}));
   EXPECT_EQ(Keys(body["linear_reprojection_rms_px"]), (std::set<std::string>{"initial", "desired"}));
 }

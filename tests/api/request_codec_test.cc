@@ -1,10 +1,10 @@
 #include "vsplan/api/request_codec.h"
 
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "vsplan/api/json_error.h"
 
@@ -103,67 +103,53 @@ TEST(RequestCodecTest, NamesTheOffendingField) {
       {R"([{"op": "add", "path": "/correspondences/2/weight", "value": 1}])", "unknown_field",
        "/correspondences/2/weight"},
       {R"([{"op": "add", "path": "/scale/meters", "value": 1}])", "unknown_field", "/scale/meters"},
-      {R"([{"op": "add", "path": "/constraints/speed", "value": 1}])", "unknown_field",
-       "/constraints/speed"},
+      {R"([{"op": "add", "path": "/constraints/speed", "value": 1}])", "unknown_field", "/constraints/speed"},
       {R"([{"op": "add", "path": "/constraints/obstacles/0/radius", "value": 1}])", "unknown_field",
        "/constraints/obstacles/0/radius"},
-      {R"([{"op": "add", "path": "/planner/solver", "value": "csdp"}])", "unknown_field",
-       "/planner/solver"},
+      {R"([{"op": "add", "path": "/planner/solver", "value": "csdp"}])", "unknown_field", "/planner/solver"},
       // Missing fields.
       {R"([{"op": "remove", "path": "/camera/fx"}])", "missing_field", "/camera/fx"},
       {R"([{"op": "remove", "path": "/correspondences"}])", "missing_field", "/correspondences"},
-      {R"([{"op": "remove", "path": "/correspondences/4/desired"}])", "missing_field",
-       "/correspondences/4/desired"},
+      {R"([{"op": "remove", "path": "/correspondences/4/desired"}])", "missing_field", "/correspondences/4/desired"},
       {R"([{"op": "remove", "path": "/camera"}])", "missing_field", "/camera"},
       // Wrong types.
       {R"([{"op": "replace", "path": "/camera/fx", "value": "400"}])", "wrong_type", "/camera/fx"},
-      {R"([{"op": "replace", "path": "/correspondences", "value": {}}])", "wrong_type",
-       "/correspondences"},
-      {R"([{"op": "replace", "path": "/correspondences/1", "value": [1, 2]}])", "wrong_type",
-       "/correspondences/1"},
+      {R"([{"op": "replace", "path": "/correspondences", "value": {}}])", "wrong_type", "/correspondences"},
+      {R"([{"op": "replace", "path": "/correspondences/1", "value": [1, 2]}])", "wrong_type", "/correspondences/1"},
       {R"([{"op": "replace", "path": "/correspondences/1/initial/0", "value": null}])", "wrong_type",
        "/correspondences/1/initial/0"},
       {R"([{"op": "replace", "path": "/camera/width", "value": 640.5}])", "wrong_type", "/camera/width"},
-      {R"([{"op": "add", "path": "/planner/horizon_steps", "value": 2.5}])", "wrong_type",
-       "/planner/horizon_steps"},
+      {R"([{"op": "add", "path": "/planner/horizon_steps", "value": 2.5}])", "wrong_type", "/planner/horizon_steps"},
       {R"([{"op": "replace", "path": "/scale", "value": 0.46}])", "wrong_type", "/scale"},
       // Sizes and ranges.
       {R"([{"op": "replace", "path": "/correspondences/0/initial", "value": [1]}])", "out_of_range",
        "/correspondences/0/initial"},
       {R"([{"op": "replace", "path": "/camera/fy", "value": 0}])", "out_of_range", "/camera/fy"},
-      {R"([{"op": "replace", "path": "/camera/height", "value": -480}])", "out_of_range",
-       "/camera/height"},
+      {R"([{"op": "replace", "path": "/camera/height", "value": -480}])", "out_of_range", "/camera/height"},
       {R"([{"op": "replace", "path": "/camera/width", "value": 0}])", "out_of_range", "/camera/width"},
-      {R"([{"op": "replace", "path": "/camera/width", "value": 18446744073709551615}])",
-       "out_of_range", "/camera/width"},
+      {R"([{"op": "replace", "path": "/camera/width", "value": 18446744073709551615}])", "out_of_range",
+       "/camera/width"},
       {R"([{"op": "replace", "path": "/planner/translation_degree", "value": 0.0}])", "out_of_range",
        "/planner/translation_degree"},
-      {R"([{"op": "replace", "path": "/constraints/obstacles/0/safe_distance_m", "value": -0.08}])",
-       "out_of_range", "/constraints/obstacles/0/safe_distance_m"},
+      {R"([{"op": "replace", "path": "/constraints/obstacles/0/safe_distance_m", "value": -0.08}])", "out_of_range",
+       "/constraints/obstacles/0/safe_distance_m"},
       {R"([{"op": "replace", "path": "/constraints/image_margin_px", "value": -1}])", "out_of_range",
        "/constraints/image_margin_px"},
       {R"([{"op": "replace", "path": "/planner/rotation_degree", "value": 5}])", "out_of_range",
        "/planner/rotation_degree"},
-      {R"([{"op": "add", "path": "/planner/horizon_steps", "value": 1001}])", "out_of_range",
-       "/planner/horizon_steps"},
-      {R"([{"op": "add", "path": "/planner/time_limit_ms", "value": 0}])", "out_of_range",
-       "/planner/time_limit_ms"},
-      {R"([{"op": "replace", "path": "/scale/distance_m", "value": 0}])", "out_of_range",
-       "/scale/distance_m"},
+      {R"([{"op": "add", "path": "/planner/horizon_steps", "value": 1001}])", "out_of_range", "/planner/horizon_steps"},
+      {R"([{"op": "add", "path": "/planner/time_limit_ms", "value": 0}])", "out_of_range", "/planner/time_limit_ms"},
+      {R"([{"op": "replace", "path": "/scale/distance_m", "value": 0}])", "out_of_range", "/scale/distance_m"},
       // Invalid values.
       {R"([{"op": "add", "path": "/camera/xi", "value": 0.3}])", "invalid_value", "/camera/xi"},
-      {R"([{"op": "replace", "path": "/camera/model", "value": "fisheye"}])", "invalid_value",
-       "/camera/model"},
-      {R"([{"op": "replace", "path": "/planner/method", "value": "rrt"}])", "invalid_value",
-       "/planner/method"},
-      {R"([{"op": "add", "path": "/planner/objective", "value": "fastest"}])", "invalid_value",
-       "/planner/objective"},
+      {R"([{"op": "replace", "path": "/camera/model", "value": "fisheye"}])", "invalid_value", "/camera/model"},
+      {R"([{"op": "replace", "path": "/planner/method", "value": "rrt"}])", "invalid_value", "/planner/method"},
+      {R"([{"op": "add", "path": "/planner/objective", "value": "fastest"}])", "invalid_value", "/planner/objective"},
       {R"([{"op": "add", "path": "/constraints/workspace",
             "value": [{"normal": [0, 0, 0], "offset_m": 1}]}])",
        "invalid_value", "/constraints/workspace/0/normal"},
       // A unified camera needs xi.
-      {R"([{"op": "replace", "path": "/camera/model", "value": "unified"}])", "missing_field",
-       "/camera/xi"},
+      {R"([{"op": "replace", "path": "/camera/model", "value": "unified"}])", "missing_field", "/camera/xi"},
   };
   for (const FieldErrorCase& test_case : cases) {
     SCOPED_TRACE(test_case.patch);
@@ -184,8 +170,8 @@ TEST(RequestCodecTest, ReportsEveryViolation) {
     {"op": "replace", "path": "/planner/method", "value": "rrt"}])");
   std::vector<std::string> pointers;
   for (const ApiError& error : errors) pointers.push_back(error.pointer);
-  EXPECT_EQ(pointers, (std::vector<std::string>{"/camera/fx", "/camera/height",
-                                                "/correspondences/3/colour", "/planner/method"}));
+  EXPECT_EQ(pointers,
+            (std::vector<std::string>{"/camera/fx", "/camera/height", "/correspondences/3/colour", "/planner/method"}));
 }
 
 TEST(RequestCodecTest, RejectsANumberBeyondTheDoubleRangeAtItsField) {
@@ -229,8 +215,8 @@ TEST(RequestCodecTest, ReportsCoreValidationWithItsCode) {
   EXPECT_EQ(outside[0].code, "pixel_out_of_image");
   EXPECT_EQ(outside[0].pointer.rfind("/correspondences", 0), 0u) << outside[0].pointer;
 
-  const std::vector<ApiError> model = ErrorsAfterPatch(
-      R"([{"op": "add", "path": "/target_model", "value": [[0, 0, 1], [0.1, 0, 1], [0, 0.1, 1]]}])");
+  const std::vector<ApiError> model =
+      ErrorsAfterPatch(R"([{"op": "add", "path": "/target_model", "value": [[0, 0, 1], [0.1, 0, 1], [0, 0.1, 1]]}])");
   ASSERT_EQ(model.size(), 1u);
   EXPECT_EQ(model[0].code, "target_model_size_mismatch");
   EXPECT_EQ(model[0].pointer, "/target_model");
@@ -240,8 +226,14 @@ TEST(RequestCodecTest, ReportsCoreValidationWithItsCode) {
 PlanRequest FullRequest() {
   PlanRequest request;
   EstimationProblem& problem = request.problem;
-  problem.camera = CameraIntrinsics{.fx = 296.9365, .fy = 298.4197, .cx = 316.8076, .cy = 254.9012,
-                                    .skew = 0.25, .xi = 1.291, .width = 659, .height = 432,
+  problem.camera = CameraIntrinsics{.fx = 296.9365,
+                                    .fy = 298.4197,
+                                    .cx = 316.8076,
+                                    .cy = 254.9012,
+                                    .skew = 0.25,
+                                    .xi = 1.291,
+                                    .width = 659,
+                                    .height = 432,
                                     .dead_zone_radius_px = 12.5};
   std::vector<Eigen::Vector3d> model;
   for (int i = 0; i < 6; ++i) {
@@ -252,13 +244,13 @@ PlanRequest FullRequest() {
   }
   problem.target_model_desired_m = model;
   problem.camera_distance_m = 0.20226112731273896;
-  request.constraints = PlanConstraintsSpec{
-      .image_margin_px = 5.0,
-      .min_depth_m = 0.05,
-      .obstacles = std::vector<ObstacleSpec>{{Eigen::Vector3d(-0.098, -0.002, 0.04), 0.07}},
-      .workspace = std::vector<WorkspaceHalfSpaceSpec>{{Eigen::Vector3d(0.0, -1.0, 0.0), 0.3}},
-      .max_linear_speed_mps = 0.5,
-      .max_angular_speed_radps = 1.0 / 3.0};
+  request.constraints =
+      PlanConstraintsSpec{.image_margin_px = 5.0,
+                          .min_depth_m = 0.05,
+                          .obstacles = std::vector<ObstacleSpec>{{Eigen::Vector3d(-0.098, -0.002, 0.04), 0.07}},
+                          .workspace = std::vector<WorkspaceHalfSpaceSpec>{{Eigen::Vector3d(0.0, -1.0, 0.0), 0.3}},
+                          .max_linear_speed_mps = 0.5,
+                          .max_angular_speed_radps = 1.0 / 3.0};
   request.planner = PlannerSpec{.method = PlannerMethod::kSos,
                                 .rotation_degree = 3,
                                 .translation_degree = 4,

@@ -1,9 +1,9 @@
 #include "vsplan/api/scenario_codec.h"
 
-#include <string>
-
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "api_test_support.h"
 
@@ -111,53 +111,46 @@ TEST(ScenarioCodecTest, PbvsKnownTargetOptions) {
 }
 
 TEST(ScenarioCodecTest, RejectsXiOnPinhole) {
-  const ApiError error = SoleErrorAfterEdit("pinhole-dice-obstacle", [](json& document) {
-    document["camera_true"]["xi"] = 0.5;
-  });
+  const ApiError error =
+      SoleErrorAfterEdit("pinhole-dice-obstacle", [](json& document) { document["camera_true"]["xi"] = 0.5; });
   EXPECT_EQ(error.code, "invalid_value");
   EXPECT_EQ(error.pointer, "/camera_true/xi");
   EXPECT_NE(error.message.find("/camera_true/xi"), std::string::npos);
 }
 
 TEST(ScenarioCodecTest, RejectsUnifiedWithoutXi) {
-  const ApiError error = SoleErrorAfterEdit("fisheye-translation-obstacle", [](json& document) {
-    document["camera_true"].erase("xi");
-  });
+  const ApiError error =
+      SoleErrorAfterEdit("fisheye-translation-obstacle", [](json& document) { document["camera_true"].erase("xi"); });
   EXPECT_EQ(error.code, "missing_field");
   EXPECT_EQ(error.pointer, "/camera_true/xi");
 }
 
 TEST(ScenarioCodecTest, RejectsNonRotation) {
-  const ApiError scaled = SoleErrorAfterEdit("pinhole-dice-obstacle", [](json& document) {
-    document["T_initial_desired"]["R"][0][0] = 0.9;
-  });
+  const ApiError scaled = SoleErrorAfterEdit("pinhole-dice-obstacle",
+                                             [](json& document) { document["T_initial_desired"]["R"][0][0] = 0.9; });
   EXPECT_EQ(scaled.code, "invalid_value");
   EXPECT_EQ(scaled.pointer, "/T_initial_desired/R");
   // A reflection is orthonormal but has det -1.
-  const ApiError reflection = SoleErrorAfterEdit("fisheye-translation-obstacle", [](json& document) {
-    document["T_initial_desired"]["R"][2][2] = -1.0;
-  });
+  const ApiError reflection = SoleErrorAfterEdit(
+      "fisheye-translation-obstacle", [](json& document) { document["T_initial_desired"]["R"][2][2] = -1.0; });
   EXPECT_EQ(reflection.code, "invalid_value");
   EXPECT_EQ(reflection.pointer, "/T_initial_desired/R");
 }
 
 TEST(ScenarioCodecTest, NamesTheElementOfANestedArray) {
-  const ApiError error = SoleErrorAfterEdit("pinhole-visibility", [](json& document) {
-    document["points_initial_m"][3][2] = "far";
-  });
+  const ApiError error =
+      SoleErrorAfterEdit("pinhole-visibility", [](json& document) { document["points_initial_m"][3][2] = "far"; });
   EXPECT_EQ(error.code, "wrong_type");
   EXPECT_EQ(error.pointer, "/points_initial_m/3/2");
 }
 
 TEST(ScenarioCodecTest, RejectsUnknownAndMissingFields) {
-  const ApiError unknown = SoleErrorAfterEdit("pinhole-visibility", [](json& document) {
-    document["noise_px"]["sigma"] = 1.0;
-  });
+  const ApiError unknown =
+      SoleErrorAfterEdit("pinhole-visibility", [](json& document) { document["noise_px"]["sigma"] = 1.0; });
   EXPECT_EQ(unknown.code, "unknown_field");
   EXPECT_EQ(unknown.pointer, "/noise_px/sigma");
-  const ApiError missing = SoleErrorAfterEdit("pinhole-visibility", [](json& document) {
-    document.erase("T_initial_desired");
-  });
+  const ApiError missing =
+      SoleErrorAfterEdit("pinhole-visibility", [](json& document) { document.erase("T_initial_desired"); });
   EXPECT_EQ(missing.code, "missing_field");
   EXPECT_EQ(missing.pointer, "/T_initial_desired");
 }

@@ -4,10 +4,10 @@
 //       --benchmark_report_aggregates_only=true
 // Results and the command that produced them: tests/bench/RESULTS.md.
 
-#include <vector>
-
 #include <benchmark/benchmark.h>
+
 #include <opencv2/calib3d.hpp>
+#include <vector>
 
 #include "vsplan/core/pose_estimation.h"
 #include "vsplan/core/synthetic_scene.h"

@@ -3,19 +3,19 @@
 
 #include "vsplan/core/camera.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <opencv2/ccalib/omnidir.hpp>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <opencv2/ccalib/omnidir.hpp>
-#include <opencv2/core.hpp>
 
 namespace vsplan {
 namespace {
@@ -78,21 +78,18 @@ std::vector<Eigen::Vector3d> RandomPoints(std::uint64_t seed, int count) {
     const double z = unit(rng);
     const double a = azimuth(rng);
     const double r = std::sqrt(1.0 - z * z);
-    points.push_back(std::exp(log_distance(rng)) *
-                     Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z));
+    points.push_back(std::exp(log_distance(rng)) * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z));
   }
   return points;
 }
 
 // Projectable points with at least `margin` from the edge.
-std::vector<Eigen::Vector3d> ProjectablePoints(std::uint64_t seed, double xi, double margin,
-                                               int count) {
+std::vector<Eigen::Vector3d> ProjectablePoints(std::uint64_t seed, double xi, double margin, int count) {
   std::vector<Eigen::Vector3d> points;
   std::uint64_t round = 0;
   while (static_cast<int>(points.size()) < count) {
     for (const Eigen::Vector3d& p : RandomPoints(seed + 1000003 * round++, count)) {
-      if (ProjectableMargin(p, xi) > margin && static_cast<int>(points.size()) < count)
-        points.push_back(p);
+      if (ProjectableMargin(p, xi) > margin && static_cast<int>(points.size()) < count) points.push_back(p);
     }
   }
   return points;
@@ -106,15 +103,13 @@ cv::Matx33d OpenCvK(const CameraIntrinsics& c) {
   return cv::Matx33d(c.fx, c.skew, c.cx, 0.0, c.fy, c.cy, 0.0, 0.0, 1.0);
 }
 
-std::vector<Eigen::Vector2d> OpenCvProject(const std::vector<Eigen::Vector3d>& points,
-                                           const CameraIntrinsics& c) {
+std::vector<Eigen::Vector2d> OpenCvProject(const std::vector<Eigen::Vector3d>& points, const CameraIntrinsics& c) {
   cv::Mat object(1, static_cast<int>(points.size()), CV_64FC3);
   for (std::size_t i = 0; i < points.size(); ++i)
-    object.at<cv::Vec3d>(0, static_cast<int>(i)) =
-        cv::Vec3d(points[i].x(), points[i].y(), points[i].z());
+    object.at<cv::Vec3d>(0, static_cast<int>(i)) = cv::Vec3d(points[i].x(), points[i].y(), points[i].z());
   cv::Mat image;
-  cv::omnidir::projectPoints(object, image, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), OpenCvK(c),
-                             c.xi, cv::Vec4d(0, 0, 0, 0));
+  cv::omnidir::projectPoints(object, image, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), OpenCvK(c), c.xi,
+                             cv::Vec4d(0, 0, 0, 0));
   std::vector<Eigen::Vector2d> pixels;
   for (int i = 0; i < image.cols * image.rows; ++i) {
     const cv::Vec2d p = image.at<cv::Vec2d>(i);
@@ -123,8 +118,7 @@ std::vector<Eigen::Vector2d> OpenCvProject(const std::vector<Eigen::Vector3d>& p
   return pixels;
 }
 
-std::vector<Eigen::Vector2d> OpenCvUndistort(const std::vector<Eigen::Vector2d>& pixels,
-                                             const CameraIntrinsics& c) {
+std::vector<Eigen::Vector2d> OpenCvUndistort(const std::vector<Eigen::Vector2d>& pixels, const CameraIntrinsics& c) {
   cv::Mat distorted(1, static_cast<int>(pixels.size()), CV_64FC2);
   for (std::size_t i = 0; i < pixels.size(); ++i)
     distorted.at<cv::Vec2d>(0, static_cast<int>(i)) = cv::Vec2d(pixels[i].x(), pixels[i].y());
@@ -144,8 +138,7 @@ TEST(UnifiedCameraTest, ProjectAgreesWithOpenCvOmnidir) {
     SCOPED_TRACE("xi = " + std::to_string(xi));
     const CameraIntrinsics intrinsics = TestIntrinsics(xi);
     const UnifiedCamera camera(intrinsics);
-    const std::vector<Eigen::Vector3d> points =
-        ProjectablePoints(7, xi, kMinProjectableMargin, kPointsPerXi);
+    const std::vector<Eigen::Vector3d> points = ProjectablePoints(7, xi, kMinProjectableMargin, kPointsPerXi);
     const std::vector<Eigen::Vector2d> expected = OpenCvProject(points, intrinsics);
     ASSERT_EQ(expected.size(), points.size());
     int beyond_90_degrees = 0;
@@ -153,8 +146,7 @@ TEST(UnifiedCameraTest, ProjectAgreesWithOpenCvOmnidir) {
       const std::optional<Eigen::Vector2d> pixel = camera.Project(points[i]);
       ASSERT_TRUE(pixel.has_value()) << points[i].transpose();
       EXPECT_LE(RelativeError(*pixel, expected[i]), kOpenCvRelativeTolerance)
-          << "P = " << points[i].transpose() << " ours " << pixel->transpose() << " OpenCV "
-          << expected[i].transpose();
+          << "P = " << points[i].transpose() << " ours " << pixel->transpose() << " OpenCV " << expected[i].transpose();
       if (points[i].z() < 0.0) ++beyond_90_degrees;
     }
     // Every xi > 0 sees beyond 90 degrees: the sample must have covered it.
@@ -192,8 +184,7 @@ TEST(UnifiedCameraTest, LiftToVirtualPlaneAgreesWithOpenCvUndistortPoints) {
     const CameraIntrinsics intrinsics = TestIntrinsics(xi);
     const UnifiedCamera camera(intrinsics);
     std::vector<Eigen::Vector3d> points;
-    for (const Eigen::Vector3d& p :
-         ProjectablePoints(13, xi, kMinProjectableMargin, 4 * kPointsPerXi))
+    for (const Eigen::Vector3d& p : ProjectablePoints(13, xi, kMinProjectableMargin, 4 * kPointsPerXi))
       if (p.z() >= kMinLiftCosine * p.norm()) points.push_back(p);
     ASSERT_GE(points.size(), 1000u);
     std::vector<Eigen::Vector2d> pixels;
@@ -203,12 +194,10 @@ TEST(UnifiedCameraTest, LiftToVirtualPlaneAgreesWithOpenCvUndistortPoints) {
     for (std::size_t i = 0; i < pixels.size(); ++i) {
       const std::optional<Eigen::Vector2d> lifted = camera.LiftToVirtualPlane(pixels[i]);
       ASSERT_TRUE(lifted.has_value()) << points[i].transpose();
-      EXPECT_LE(RelativeError(*lifted, expected[i]), kOpenCvRelativeTolerance)
-          << "pixel " << pixels[i].transpose();
+      EXPECT_LE(RelativeError(*lifted, expected[i]), kOpenCvRelativeTolerance) << "pixel " << pixels[i].transpose();
       // OpenCV's output is the perspective projection of the ray.
       const Eigen::Vector2d perspective = points[i].head<2>() / points[i].z();
-      EXPECT_LE(RelativeError(expected[i], perspective), kOpenCvRelativeTolerance)
-          << "P = " << points[i].transpose();
+      EXPECT_LE(RelativeError(expected[i], perspective), kOpenCvRelativeTolerance) << "P = " << points[i].transpose();
     }
   }
 }
@@ -227,8 +216,7 @@ TEST(UnifiedCameraTest, ProjectJacobianMatchesCentralDifferences) {
         const Eigen::Vector3d step = h * Eigen::Vector3d::Unit(k);
         numeric.col(k) = (*camera.Project(p + step) - *camera.Project(p - step)) / (2.0 * h);
       }
-      EXPECT_LE((analytic - numeric).cwiseAbs().maxCoeff(),
-                kJacobianRelativeTolerance * analytic.cwiseAbs().maxCoeff())
+      EXPECT_LE((analytic - numeric).cwiseAbs().maxCoeff(), kJacobianRelativeTolerance * analytic.cwiseAbs().maxCoeff())
           << "P = " << p.transpose() << "\nanalytic\n"
           << analytic << "\nnumeric\n"
           << numeric;
@@ -301,11 +289,9 @@ TEST(UnifiedCameraTest, NormalizedPixelRoundTripWithSkew) {
     // The skew enters u: u = fx x + skew y + cx (camera.h).
     EXPECT_NEAR(pixel.x(), 420.0 * normalized.x() + 1.75 * normalized.y() + 331.5,
                 kRoundTripTolerance * std::abs(pixel.x()));
-    EXPECT_NEAR(pixel.y(), 405.0 * normalized.y() + 236.25,
-                kRoundTripTolerance * std::abs(pixel.y()));
+    EXPECT_NEAR(pixel.y(), 405.0 * normalized.y() + 236.25, kRoundTripTolerance * std::abs(pixel.y()));
     EXPECT_LE(RelativeError(camera.PixelToNormalized(pixel), normalized), kRoundTripTolerance);
-    EXPECT_LE(RelativeError(camera.NormalizedToPixel(camera.PixelToNormalized(pixel)), pixel),
-              kRoundTripTolerance);
+    EXPECT_LE(RelativeError(camera.NormalizedToPixel(camera.PixelToNormalized(pixel)), pixel), kRoundTripTolerance);
   }
 }
 
@@ -338,8 +324,7 @@ TEST(UnifiedCameraTest, PinholeLiftIsIdentityOnNormalizedCoordinates) {
     const std::optional<Eigen::Vector2d> lifted = camera.LiftToVirtualPlane(pixel);
     ASSERT_TRUE(lifted.has_value());
     EXPECT_LE((*lifted - camera.PixelToNormalized(pixel)).norm(), kExact);
-    EXPECT_LE((camera.VirtualPlaneToPixel(*lifted) - pixel).norm(),
-              kRoundTripTolerance * pixel.norm());
+    EXPECT_LE((camera.VirtualPlaneToPixel(*lifted) - pixel).norm(), kRoundTripTolerance * pixel.norm());
   }
 }
 
@@ -351,8 +336,7 @@ Eigen::Vector3d DirectionAtAngleDeg(double degrees) {
 TEST(UnifiedCameraTest, IsProjectableEdgeCases) {
   for (const double xi : kXiValues) {
     EXPECT_FALSE(UnifiedCamera(TestIntrinsics(xi)).IsProjectable(Eigen::Vector3d::Zero())) << xi;
-    EXPECT_FALSE(UnifiedCamera(TestIntrinsics(xi)).Project(Eigen::Vector3d::Zero()).has_value())
-        << xi;
+    EXPECT_FALSE(UnifiedCamera(TestIntrinsics(xi)).Project(Eigen::Vector3d::Zero()).has_value()) << xi;
   }
 
   const UnifiedCamera pinhole(TestIntrinsics(0.0));
@@ -381,10 +365,8 @@ TEST(UnifiedCameraTest, BackProjectOutsideImageDiskIsEmpty) {
   const UnifiedCamera fisheye(TestIntrinsics(1.5));
   const double disk_radius = std::sqrt(1.0 / (1.5 * 1.5 - 1.0));
   const Eigen::Vector2d direction = Eigen::Vector2d(0.6, -0.8);
-  EXPECT_TRUE(
-      fisheye.BackProject(fisheye.NormalizedToPixel(0.999 * disk_radius * direction)).has_value());
-  EXPECT_FALSE(
-      fisheye.BackProject(fisheye.NormalizedToPixel(1.001 * disk_radius * direction)).has_value());
+  EXPECT_TRUE(fisheye.BackProject(fisheye.NormalizedToPixel(0.999 * disk_radius * direction)).has_value());
+  EXPECT_FALSE(fisheye.BackProject(fisheye.NormalizedToPixel(1.001 * disk_radius * direction)).has_value());
   EXPECT_FALSE(fisheye.BackProject(fisheye.NormalizedToPixel(3.0 * direction)).has_value());
   EXPECT_FALSE(fisheye.LiftToVirtualPlane(fisheye.NormalizedToPixel(3.0 * direction)).has_value());
 }
@@ -454,8 +436,7 @@ TEST(UnifiedCameraTest, PixelsPerRadianAtPrincipalPoint) {
     c.fx = c.fy = 500.0;
     c.skew = 0.0;
     const UnifiedCamera camera(c);
-    EXPECT_NEAR(camera.PixelsPerRadian(Eigen::Vector3d::UnitZ()), 500.0 / (1.0 + xi),
-                kTolerance * 500.0)
+    EXPECT_NEAR(camera.PixelsPerRadian(Eigen::Vector3d::UnitZ()), 500.0 / (1.0 + xi), kTolerance * 500.0)
         << "xi = " << xi;
   }
 }
@@ -475,8 +456,7 @@ TEST(UnifiedCameraTest, PixelsPerRadianOffAxisClosedForm) {
       const double radial = (1.0 + xi * cosine) / ((cosine + xi) * (cosine + xi));
       const double tangential = 1.0 / (cosine + xi);
       const double expected = 500.0 * std::sqrt(0.5 * (radial * radial + tangential * tangential));
-      EXPECT_NEAR(camera.PixelsPerRadian(DirectionAtAngleDeg(degrees)), expected,
-                  kTolerance * expected)
+      EXPECT_NEAR(camera.PixelsPerRadian(DirectionAtAngleDeg(degrees)), expected, kTolerance * expected)
           << "xi = " << xi << ", theta = " << degrees;
     }
   }

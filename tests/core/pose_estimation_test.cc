@@ -3,14 +3,14 @@
 
 #include "vsplan/core/pose_estimation.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
-#include <random>
-#include <vector>
-
-#include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
+#include <random>
+#include <vector>
 
 #include "vsplan/core/rotation.h"
 #include "vsplan/core/synthetic_scene.h"
@@ -45,9 +45,8 @@ struct PoseErrors {
 
 PoseErrors Errors(const RelativePoseEstimate& estimate, const SyntheticScene& scene) {
   const auto errors_of = [&](const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
-    const double direction = scene.t_initial_desired_m.norm() > 0.0
-                                 ? DirectionErrorDeg(t, scene.t_initial_desired_m)
-                                 : (t.norm() == 0.0 ? 0.0 : 180.0);
+    const double direction = scene.t_initial_desired_m.norm() > 0.0 ? DirectionErrorDeg(t, scene.t_initial_desired_m)
+                                                                    : (t.norm() == 0.0 ? 0.0 : 180.0);
     return PoseErrors{RotationErrorDeg(R, scene.R_initial_desired), direction};
   };
   PoseErrors errors = errors_of(estimate.R_initial_desired, estimate.t_initial_desired);
@@ -141,8 +140,8 @@ std::optional<Eigen::Matrix3d> OpenCvRotation(const EstimationProblem& problem) 
   cv::Mat mask;
   // OpenCV's E maps points of its first view to its second: p2 = R p1 + t;
   // our desired -> initial, so the desired points go first.
-  const cv::Mat E = cv::findEssentialMat(desired, initial, cv::Mat::eye(3, 3, CV_64F), cv::RANSAC, 0.999,
-                                         threshold, mask);
+  const cv::Mat E =
+      cv::findEssentialMat(desired, initial, cv::Mat::eye(3, 3, CV_64F), cv::RANSAC, 0.999, threshold, mask);
   if (E.rows < 3) return std::nullopt;
   cv::Mat R_cv, t_cv;
   cv::recoverPose(E.rowRange(0, 3), desired, initial, cv::Mat::eye(3, 3, CV_64F), R_cv, t_cv, mask);
@@ -273,19 +272,19 @@ TEST(PoseEstimation, PureRotationIsReportedWithoutDepth) {
   // axis; over 40 noise draws the median error is a fraction of a degree.
   std::vector<double> errors;
   for (std::uint64_t seed = 0; seed < 40; ++seed) {
-  SyntheticScene scene;
-  scene.camera_true = {800, 800, 320, 240, 0, 0, 640, 480, 0};
-  scene.camera_estimate = scene.camera_true;
-  scene.points_initial_m = {{-0.1, -0.1, 0.8}, {0.1, -0.1, 0.8}, {0.1, 0.1, 0.8}, {-0.1, 0.1, 0.8}};
-  scene.R_initial_desired = ExpSO3(Eigen::Vector3d(0, 0, 170.0 * M_PI / 180.0));
-  scene.noise = {NoiseDistribution::kGaussian, 0.5, seed};
-  const auto estimate = EstimateRelativePose(Render(scene));
-  ASSERT_TRUE(estimate.ok()) << estimate.error().message;
-  EXPECT_EQ(estimate->method, EstimationMethod::kPureRotation) << "seed " << seed;
-  EXPECT_FALSE(estimate->has_depth);
-  EXPECT_EQ(estimate->t_initial_desired, Eigen::Vector3d::Zero());
-  errors.push_back(RotationErrorDeg(estimate->R_initial_desired, scene.R_initial_desired));
-  for (const Eigen::Vector3d& direction : estimate->points_initial) EXPECT_NEAR(direction.norm(), 1.0, 1e-12);
+    SyntheticScene scene;
+    scene.camera_true = {800, 800, 320, 240, 0, 0, 640, 480, 0};
+    scene.camera_estimate = scene.camera_true;
+    scene.points_initial_m = {{-0.1, -0.1, 0.8}, {0.1, -0.1, 0.8}, {0.1, 0.1, 0.8}, {-0.1, 0.1, 0.8}};
+    scene.R_initial_desired = ExpSO3(Eigen::Vector3d(0, 0, 170.0 * M_PI / 180.0));
+    scene.noise = {NoiseDistribution::kGaussian, 0.5, seed};
+    const auto estimate = EstimateRelativePose(Render(scene));
+    ASSERT_TRUE(estimate.ok()) << estimate.error().message;
+    EXPECT_EQ(estimate->method, EstimationMethod::kPureRotation) << "seed " << seed;
+    EXPECT_FALSE(estimate->has_depth);
+    EXPECT_EQ(estimate->t_initial_desired, Eigen::Vector3d::Zero());
+    errors.push_back(RotationErrorDeg(estimate->R_initial_desired, scene.R_initial_desired));
+    for (const Eigen::Vector3d& direction : estimate->points_initial) EXPECT_NEAR(direction.norm(), 1.0, 1e-12);
   }
   EXPECT_LT(Median(errors), 0.3);
 }
@@ -372,8 +371,8 @@ TEST(PoseEstimationErrors, TargetModelBehindTheInitialCameraIsDegenerate) {
   EstimationProblem problem;
   problem.camera = intrinsics;
   std::vector<Eigen::Vector3d> model;
-  const std::vector<Eigen::Vector3d> points = {{0.3, 0.1, 1.0},   {-0.2, 0.2, 1.1}, {0.1, -0.3, 0.9},
-                                               {0.9, 0.2, -0.3},  {-0.8, 0.3, -0.2}, {0.2, 0.9, -0.25},
+  const std::vector<Eigen::Vector3d> points = {{0.3, 0.1, 1.0},    {-0.2, 0.2, 1.1},  {0.1, -0.3, 0.9},
+                                               {0.9, 0.2, -0.3},   {-0.8, 0.3, -0.2}, {0.2, 0.9, -0.25},
                                                {-0.3, -0.9, -0.3}, {0.85, -0.4, -0.2}};
   for (const Eigen::Vector3d& p : points) {
     problem.pixels_initial.push_back(*camera.Project(p));

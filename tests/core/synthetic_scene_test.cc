@@ -3,6 +3,10 @@
 
 #include "vsplan/core/synthetic_scene.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -11,10 +15,6 @@
 #include <random>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <Eigen/Geometry>
-#include <Eigen/SVD>
 
 namespace vsplan {
 namespace {
@@ -44,8 +44,7 @@ SyntheticScene HandScene() {
   scene.camera_estimate.cy = 250.0;
   for (int i = 0; i < 4; ++i)
     for (int k = 0; k < 3; ++k)
-      scene.points_initial_m.emplace_back(-0.15 + 0.1 * i, -0.1 + 0.1 * k,
-                                          1.0 + 0.05 * ((i + k) % 3));
+      scene.points_initial_m.emplace_back(-0.15 + 0.1 * i, -0.1 + 0.1 * k, 1.0 + 0.05 * ((i + k) % 3));
   scene.R_initial_desired = (Eigen::AngleAxisd(10.0 / kDegreesPerRadian, Eigen::Vector3d::UnitY()) *
                              Eigen::AngleAxisd(5.0 / kDegreesPerRadian, Eigen::Vector3d::UnitZ()))
                                 .toRotationMatrix();
@@ -55,8 +54,7 @@ SyntheticScene HandScene() {
 }
 
 // Many points spread over the image for noise statistics.
-SyntheticScene ManyPointScene(NoiseDistribution distribution, double magnitude,
-                              std::uint64_t seed) {
+SyntheticScene ManyPointScene(NoiseDistribution distribution, double magnitude, std::uint64_t seed) {
   SyntheticScene scene = HandScene();
   scene.points_initial_m.clear();
   std::mt19937_64 rng(99);
@@ -92,8 +90,7 @@ TEST(RenderEstimationProblemTest, NoiselessPixelsAreTheProjectionsOfTheTruth) {
   for (std::size_t j = 0; j < scene.points_initial_m.size(); ++j) {
     const Eigen::Vector3d& p_initial = scene.points_initial_m[j];
     // p_initial = R p_desired + t  =>  p_desired = R^T (p_initial - t).
-    const Eigen::Vector3d p_desired =
-        scene.R_initial_desired.transpose() * (p_initial - scene.t_initial_desired_m);
+    const Eigen::Vector3d p_desired = scene.R_initial_desired.transpose() * (p_initial - scene.t_initial_desired_m);
     // No noise is added: the pixels are the projections, bit for bit.
     EXPECT_EQ(problem->pixels_initial[j], *camera.Project(p_initial)) << j;
     EXPECT_EQ(problem->pixels_desired[j], *camera.Project(p_desired)) << j;
@@ -104,8 +101,7 @@ TEST(RenderEstimationProblemTest, DesiredViewUsesTheDesiredCameraPose) {
   // A point on the desired camera's optical axis projects to its principal
   // point: checks the frame convention p_initial = R p_desired + t.
   SyntheticScene scene = HandScene();
-  scene.points_initial_m = {scene.t_initial_desired_m +
-                            scene.R_initial_desired * Eigen::Vector3d(0, 0, 0.8)};
+  scene.points_initial_m = {scene.t_initial_desired_m + scene.R_initial_desired * Eigen::Vector3d(0, 0, 0.8)};
   const Result<EstimationProblem> problem = RenderEstimationProblem(scene);
   ASSERT_TRUE(problem.ok()) << problem.error().message;
   constexpr double kTolerancePx = 1e-9;  // rounding of R^T (R d + t - t)
@@ -151,8 +147,7 @@ TEST(RenderEstimationProblemTest, NoiseIsReproducibleInSeed) {
   for (std::size_t j = 0; j < a.pixels_initial.size(); ++j) {
     EXPECT_EQ(a.pixels_initial[j], b.pixels_initial[j]);
     EXPECT_EQ(a.pixels_desired[j], b.pixels_desired[j]);
-    if (a.pixels_initial[j] != c.pixels_initial[j] && a.pixels_desired[j] != c.pixels_desired[j])
-      ++differing;
+    if (a.pixels_initial[j] != c.pixels_initial[j] && a.pixels_desired[j] != c.pixels_desired[j]) ++differing;
   }
   EXPECT_EQ(differing, static_cast<int>(a.pixels_initial.size()));
 }
@@ -178,8 +173,8 @@ TEST(RenderEstimationProblemTest, UniformNoiseStaysWithinMagnitude) {
   SyntheticScene scene = ManyPointScene(NoiseDistribution::kUniform, magnitude, 77);
   SyntheticScene clean_scene = scene;
   clean_scene.noise.distribution = NoiseDistribution::kNone;
-  const std::vector<double> samples = NoiseSamples(RenderEstimationProblem(scene).value(),
-                                                   RenderEstimationProblem(clean_scene).value());
+  const std::vector<double> samples =
+      NoiseSamples(RenderEstimationProblem(scene).value(), RenderEstimationProblem(clean_scene).value());
   constexpr double kRoundingPx = 1e-12;
   double largest = 0.0;
   for (const double d : samples) {
@@ -196,8 +191,8 @@ TEST(RenderEstimationProblemTest, GaussianNoiseHasTheRequestedSigma) {
   SyntheticScene scene = ManyPointScene(NoiseDistribution::kGaussian, sigma, 2024);
   SyntheticScene clean_scene = scene;
   clean_scene.noise.distribution = NoiseDistribution::kNone;
-  const std::vector<double> samples = NoiseSamples(RenderEstimationProblem(scene).value(),
-                                                   RenderEstimationProblem(clean_scene).value());
+  const std::vector<double> samples =
+      NoiseSamples(RenderEstimationProblem(scene).value(), RenderEstimationProblem(clean_scene).value());
   double sum = 0.0;
   double sum_squares = 0.0;
   for (const double d : samples) {
@@ -220,24 +215,20 @@ TEST(RenderEstimationProblemTest, ReportsPointsThatCannotBeSeen) {
     const Result<EstimationProblem> problem = RenderEstimationProblem(scene);
     ASSERT_FALSE(problem.ok());
     EXPECT_EQ(problem.error().code, ErrorCode::kPixelNotBackProjectable);
-    EXPECT_NE(problem.error().message.find("point 3 "), std::string::npos)
-        << problem.error().message;
-    EXPECT_NE(problem.error().message.find("initial"), std::string::npos)
-        << problem.error().message;
+    EXPECT_NE(problem.error().message.find("point 3 "), std::string::npos) << problem.error().message;
+    EXPECT_NE(problem.error().message.find("initial"), std::string::npos) << problem.error().message;
   }
   {
     // Visible from the initial camera, behind the desired one (which moved
     // 0.8 m forward).
     SyntheticScene scene = HandScene();
     scene.t_initial_desired_m = Eigen::Vector3d(0.2, 0.0, 0.8);
-    scene.points_initial_m = {
-        {0.2, 0.0, 1.2}, {0.25, 0.05, 1.3}, {0.15, -0.05, 1.25}, {0.0, 0.0, 0.5}};
+    scene.points_initial_m = {{0.2, 0.0, 1.2}, {0.25, 0.05, 1.3}, {0.15, -0.05, 1.25}, {0.0, 0.0, 0.5}};
     const Result<EstimationProblem> problem = RenderEstimationProblem(scene);
     ASSERT_FALSE(problem.ok());
     EXPECT_EQ(problem.error().code, ErrorCode::kPixelNotBackProjectable);
     EXPECT_EQ(problem.error().message, "point 3 is not projectable in the desired view");
-    EXPECT_NE(problem.error().message.find("desired"), std::string::npos)
-        << problem.error().message;
+    EXPECT_NE(problem.error().message.find("desired"), std::string::npos) << problem.error().message;
   }
   {
     SyntheticScene scene = HandScene();
@@ -245,18 +236,15 @@ TEST(RenderEstimationProblemTest, ReportsPointsThatCannotBeSeen) {
     const Result<EstimationProblem> problem = RenderEstimationProblem(scene);
     ASSERT_FALSE(problem.ok());
     EXPECT_EQ(problem.error().code, ErrorCode::kPixelOutOfImage);
-    EXPECT_NE(problem.error().message.find("point 2 "), std::string::npos)
-        << problem.error().message;
-    EXPECT_NE(problem.error().message.find("initial"), std::string::npos)
-        << problem.error().message;
+    EXPECT_NE(problem.error().message.find("point 2 "), std::string::npos) << problem.error().message;
+    EXPECT_NE(problem.error().message.find("initial"), std::string::npos) << problem.error().message;
   }
   {
     // Noise pushes a point lying on the image edge out.
     SyntheticScene scene = HandScene();
     scene.camera_true.xi = 0.0;
     const UnifiedCamera camera(scene.camera_true);
-    const std::optional<Eigen::Vector3d> edge_ray =
-        camera.BackProject(Eigen::Vector2d(-0.5, 240.0));
+    const std::optional<Eigen::Vector3d> edge_ray = camera.BackProject(Eigen::Vector2d(-0.5, 240.0));
     ASSERT_TRUE(edge_ray.has_value());
     const Eigen::Vector3d p_desired = *edge_ray / edge_ray->z();
     scene.points_initial_m = {scene.R_initial_desired * p_desired + scene.t_initial_desired_m};
@@ -314,8 +302,8 @@ SyntheticScene DiceScenario() {
                             {0.09999999999999999, -0.009999999999999998, 0.495},
                             {0.13999999999999999, -0.05, 0.505},
                             {0.13999999999999999, -0.009999999999999998, 0.505}};
-  scene.R_initial_desired << 0.8209381969379894, 0.04636276875604324, -0.5691317689968437,
-      -0.010639715776090998, 0.997767309188753, 0.06593324777712231,  //
+  scene.R_initial_desired << 0.8209381969379894, 0.04636276875604324, -0.5691317689968437, -0.010639715776090998,
+      0.997767309188753, 0.06593324777712231,  //
       0.5709179216458412, -0.04807172128714619, 0.8195985824512412;
   scene.t_initial_desired_m = Eigen::Vector3d(0.42, -0.05, 0.18);
   scene.noise = {NoiseDistribution::kUniform, 1.0, 11};
@@ -326,10 +314,8 @@ SyntheticScene DiceScenario() {
 TEST(RenderEstimationProblemTest, DiceScenarioIsFullyVisible) {
   const SyntheticScene scene = DiceScenario();
   constexpr double kFileRoundingTolerance = 1e-12;  // the file prints 16 digits
-  EXPECT_LE(
-      (scene.R_initial_desired.transpose() * scene.R_initial_desired - Eigen::Matrix3d::Identity())
-          .norm(),
-      kFileRoundingTolerance);
+  EXPECT_LE((scene.R_initial_desired.transpose() * scene.R_initial_desired - Eigen::Matrix3d::Identity()).norm(),
+            kFileRoundingTolerance);
   EXPECT_NEAR(scene.t_initial_desired_m.norm(), *scene.camera_distance_m, kFileRoundingTolerance);
   const Result<EstimationProblem> problem = RenderEstimationProblem(scene);
   ASSERT_TRUE(problem.ok()) << problem.error().message;
@@ -348,14 +334,12 @@ TEST(RenderEstimationProblemTest, DiceScenarioIsFullyVisible) {
 
 bool SameScene(const SyntheticScene& a, const SyntheticScene& b) {
   const auto same_camera = [](const CameraIntrinsics& x, const CameraIntrinsics& y) {
-    return x.fx == y.fx && x.fy == y.fy && x.cx == y.cx && x.cy == y.cy && x.skew == y.skew &&
-           x.xi == y.xi && x.width == y.width && x.height == y.height;
+    return x.fx == y.fx && x.fy == y.fy && x.cx == y.cx && x.cy == y.cy && x.skew == y.skew && x.xi == y.xi &&
+           x.width == y.width && x.height == y.height;
   };
-  return same_camera(a.camera_true, b.camera_true) &&
-         same_camera(a.camera_estimate, b.camera_estimate) &&
+  return same_camera(a.camera_true, b.camera_true) && same_camera(a.camera_estimate, b.camera_estimate) &&
          a.points_initial_m == b.points_initial_m && a.R_initial_desired == b.R_initial_desired &&
-         a.t_initial_desired_m == b.t_initial_desired_m &&
-         a.noise.distribution == b.noise.distribution &&
+         a.t_initial_desired_m == b.t_initial_desired_m && a.noise.distribution == b.noise.distribution &&
          a.noise.magnitude_px == b.noise.magnitude_px && a.noise.seed == b.noise.seed &&
          a.camera_distance_m == b.camera_distance_m;
 }
@@ -391,14 +375,10 @@ void ExpectValidScene(const SyntheticScene& scene, const RandomSceneOptions& opt
   EXPECT_FALSE(ValidateIntrinsics(scene.camera_true).has_value());
   EXPECT_FALSE(ValidateIntrinsics(scene.camera_estimate).has_value());
   EXPECT_EQ(scene.camera_estimate.xi, scene.camera_true.xi);
-  EXPECT_LE(std::abs(scene.camera_estimate.fx / scene.camera_true.fx - 1.0),
-            options.max_focal_error + 1e-12);
-  EXPECT_LE(std::abs(scene.camera_estimate.fy / scene.camera_true.fy - 1.0),
-            options.max_focal_error + 1e-12);
-  EXPECT_LE(
-      (scene.R_initial_desired.transpose() * scene.R_initial_desired - Eigen::Matrix3d::Identity())
-          .norm(),
-      kOrthonormalTolerance);
+  EXPECT_LE(std::abs(scene.camera_estimate.fx / scene.camera_true.fx - 1.0), options.max_focal_error + 1e-12);
+  EXPECT_LE(std::abs(scene.camera_estimate.fy / scene.camera_true.fy - 1.0), options.max_focal_error + 1e-12);
+  EXPECT_LE((scene.R_initial_desired.transpose() * scene.R_initial_desired - Eigen::Matrix3d::Identity()).norm(),
+            kOrthonormalTolerance);
   EXPECT_NEAR(scene.R_initial_desired.determinant(), 1.0, kOrthonormalTolerance);
   if (scene.camera_distance_m) {
     EXPECT_NEAR(*scene.camera_distance_m, scene.t_initial_desired_m.norm(), 1e-15);
@@ -412,8 +392,7 @@ void ExpectValidScene(const SyntheticScene& scene, const RandomSceneOptions& opt
 
   const UnifiedCamera camera(scene.camera_true);
   for (const Eigen::Vector3d& p_initial : scene.points_initial_m) {
-    const Eigen::Vector3d p_desired =
-        scene.R_initial_desired.transpose() * (p_initial - scene.t_initial_desired_m);
+    const Eigen::Vector3d p_desired = scene.R_initial_desired.transpose() * (p_initial - scene.t_initial_desired_m);
     EXPECT_GE(p_initial.z(), kMinDepthM);
     EXPECT_GE(p_desired.z(), kMinDepthM);
     EXPECT_LE(p_initial.z(), kMaxDepthM);
@@ -478,14 +457,12 @@ TEST(GenerateRandomSceneTest, HonoursOptions) {
 }
 
 TEST(ErrorMetricsTest, RotationErrorResolvesTinyAngles) {
-  const Eigen::Matrix3d R_a =
-      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d R_a = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const double angle = 1e-8;  // rad; acos((trace - 1) / 2) would return 0 or ~1e-6 deg here
   const Eigen::Matrix3d R_b =
       R_a * Eigen::AngleAxisd(angle, Eigen::Vector3d(-1, 0.5, 2).normalized()).toRotationMatrix();
   constexpr double kRelativeTolerance = 1e-3;
-  EXPECT_NEAR(RotationErrorDeg(R_a, R_b), angle * kDegreesPerRadian,
-              kRelativeTolerance * angle * kDegreesPerRadian);
+  EXPECT_NEAR(RotationErrorDeg(R_a, R_b), angle * kDegreesPerRadian, kRelativeTolerance * angle * kDegreesPerRadian);
   EXPECT_EQ(RotationErrorDeg(R_a, R_a), 0.0);
 }
 
@@ -493,8 +470,7 @@ TEST(ErrorMetricsTest, RotationErrorKnownAngles) {
   constexpr double kToleranceDeg = 1e-10;
   const Eigen::Vector3d axis = Eigen::Vector3d(0.3, -0.4, 0.5).normalized();
   for (const double degrees : {0.5, 30.0, 90.0, 179.0}) {
-    const Eigen::Matrix3d R =
-        Eigen::AngleAxisd(degrees / kDegreesPerRadian, axis).toRotationMatrix();
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(degrees / kDegreesPerRadian, axis).toRotationMatrix();
     EXPECT_NEAR(RotationErrorDeg(Eigen::Matrix3d::Identity(), R), degrees, kToleranceDeg);
     EXPECT_NEAR(RotationErrorDeg(R, Eigen::Matrix3d::Identity()), degrees, kToleranceDeg);
   }

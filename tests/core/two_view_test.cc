@@ -1,12 +1,12 @@
 // The two-view building blocks against closed forms and ground truth.
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <vector>
-
-#include <Eigen/Dense>
-#include <gtest/gtest.h>
 
 #include "vsplan/core/essential.h"
 #include "vsplan/core/homography.h"
@@ -67,8 +67,8 @@ TEST(Essential, EightPointOnExactDataIsTheTrueEssentialMatrix) {
     bi.push_back(pair.initial);
     bd.push_back(pair.desired);
   }
-  const auto E = EightPointEssential(truth.pairs, AllIndices(20), VirtualPlaneConditioning(bi),
-                                     VirtualPlaneConditioning(bd));
+  const auto E =
+      EightPointEssential(truth.pairs, AllIndices(20), VirtualPlaneConditioning(bi), VirtualPlaneConditioning(bd));
   ASSERT_GE(E.size(), 1u);  // the eight-point answer first, then the det = 0 roots of the pencil
   const Eigen::Matrix3d E_true = Skew(truth.pose.t_initial_desired) * truth.pose.R_initial_desired;
   EXPECT_LT(MatrixDistanceUpToScale(E[0], E_true), kExactTolerance);

@@ -12,13 +12,12 @@
 //   {"code": c, "field": pointer, "message": m, "errors": [{"code", "field", "message"}, ...]}
 // where the top-level triple repeats the first of `errors`.
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "vsplan/core/result.h"
 
@@ -45,7 +44,7 @@ struct ApiError {
 template <class T>
 class ApiResult {
  public:
-  ApiResult(T value) : storage_(std::move(value)) {}                    // NOLINT: implicit by design
+  ApiResult(T value) : storage_(std::move(value)) {}                        // NOLINT: implicit by design
   ApiResult(std::vector<ApiError> errors) : storage_(std::move(errors)) {}  // NOLINT: implicit by design
 
   bool ok() const { return std::holds_alternative<T>(storage_); }

@@ -6,10 +6,9 @@
 // default). Frame: the initial camera frame (x right, y down, z forward), as
 // everywhere in a plan.
 
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "vsplan/core/pose_estimation.h"
 
@@ -32,11 +31,11 @@ struct PlanConstraintsSpec {
   std::optional<double> min_depth_m;      // metres along the optical axis, >= 0
   std::optional<std::vector<ObstacleSpec>> obstacles;
   std::optional<std::vector<WorkspaceHalfSpaceSpec>> workspace;
-  std::optional<double> max_linear_speed_mps;    // metres per second, > 0
+  std::optional<double> max_linear_speed_mps;     // metres per second, > 0
   std::optional<double> max_angular_speed_radps;  // radians per second, > 0
 };
 
-enum class PlannerMethod { kMaxMin, kSos, kPbvs };  // wire: "maxmin", "sos", "pbvs"
+enum class PlannerMethod { kMaxMin, kSos, kPbvs };      // wire: "maxmin", "sos", "pbvs"
 enum class PlannerObjective { kFeasible, kMaxMargin };  // wire: "feasible", "max_margin"
 
 struct PlannerSpec {

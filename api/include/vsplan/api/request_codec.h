@@ -21,9 +21,8 @@
 // at every level. After the field checks the decoder runs core
 // ValidateEstimationProblem and reports its error with ErrorCodeName(code).
 
-#include <string_view>
-
 #include <nlohmann/json_fwd.hpp>
+#include <string_view>
 
 #include "vsplan/api/json_error.h"
 #include "vsplan/api/plan_request.h"

@@ -18,11 +18,10 @@
 //
 // R must be a rotation: |R^T R - I| <= 1e-6 entrywise and det R > 0.
 
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "vsplan/api/json_error.h"
 #include "vsplan/api/plan_request.h"

@@ -17,22 +17,21 @@
 // Units: fx, fy, cx, cy, skew in pixels; xi dimensionless (>= 0); points in
 // metres (any consistent unit: projection is scale invariant).
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace vsplan {
 
 struct CameraIntrinsics {
-  double fx = 0.0;    // px
-  double fy = 0.0;    // px
-  double cx = 0.0;    // px
-  double cy = 0.0;    // px
-  double skew = 0.0;  // px
-  double xi = 0.0;    // unified-model mirror parameter; 0 = pinhole
-  int width = 0;      // px
-  int height = 0;     // px
+  double fx = 0.0;                   // px
+  double fy = 0.0;                   // px
+  double cx = 0.0;                   // px
+  double cy = 0.0;                   // px
+  double skew = 0.0;                 // px
+  double xi = 0.0;                   // unified-model mirror parameter; 0 = pinhole
+  int width = 0;                     // px
+  int height = 0;                    // px
   double dead_zone_radius_px = 0.0;  // catadioptric blind disk around (cx, cy); 0 = none
 };
 

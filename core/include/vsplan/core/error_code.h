@@ -8,35 +8,47 @@ namespace vsplan {
 
 enum class ErrorCode {
   // Input validation.
-  kInvalidCamera,              // intrinsics non-finite, non-positive focal, bad size, bad xi
-  kTooFewCorrespondences,      // fewer than the method needs (8 general, 4 planar, 4 PnP)
-  kNonFinitePixel,             // NaN or infinity in a pixel
-  kPixelOutOfImage,            // pixel outside [-0.5, width - 0.5] x [-0.5, height - 0.5] (camera.h)
-  kPixelNotBackProjectable,    // pixel outside the unified model's image disk (xi > 1)
-  kDuplicateCorrespondence,    // the same correspondence given twice
-  kTargetModelSizeMismatch,    // target_model has a different size than correspondences
-  kInvalidTargetModel,         // non-finite or degenerate (collinear) target model
-  kInvalidScale,               // distance_m non-finite or not positive
+  kInvalidCamera,            // intrinsics non-finite, non-positive focal, bad size, bad xi
+  kTooFewCorrespondences,    // fewer than the method needs (8 general, 4 planar, 4 PnP)
+  kNonFinitePixel,           // NaN or infinity in a pixel
+  kPixelOutOfImage,          // pixel outside [-0.5, width - 0.5] x [-0.5, height - 0.5] (camera.h)
+  kPixelNotBackProjectable,  // pixel outside the unified model's image disk (xi > 1)
+  kDuplicateCorrespondence,  // the same correspondence given twice
+  kTargetModelSizeMismatch,  // target_model has a different size than correspondences
+  kInvalidTargetModel,       // non-finite or degenerate (collinear) target model
+  kInvalidScale,             // distance_m non-finite or not positive
   // Estimation outcomes.
-  kNoSolutionInFront,          // no pose puts the points in front of both cameras
-  kTooFewInliers,              // RANSAC kept fewer inliers than the method needs
-  kDegenerateGeometry,         // e.g. all points collinear: no pose can be recovered
+  kNoSolutionInFront,   // no pose puts the points in front of both cameras
+  kTooFewInliers,       // RANSAC kept fewer inliers than the method needs
+  kDegenerateGeometry,  // e.g. all points collinear: no pose can be recovered
 };
 
 constexpr std::string_view ErrorCodeName(ErrorCode code) {
   switch (code) {
-    case ErrorCode::kInvalidCamera: return "invalid_camera";
-    case ErrorCode::kTooFewCorrespondences: return "too_few_correspondences";
-    case ErrorCode::kNonFinitePixel: return "non_finite_pixel";
-    case ErrorCode::kPixelOutOfImage: return "pixel_out_of_image";
-    case ErrorCode::kPixelNotBackProjectable: return "pixel_not_back_projectable";
-    case ErrorCode::kDuplicateCorrespondence: return "duplicate_correspondence";
-    case ErrorCode::kTargetModelSizeMismatch: return "target_model_size_mismatch";
-    case ErrorCode::kInvalidTargetModel: return "invalid_target_model";
-    case ErrorCode::kInvalidScale: return "invalid_scale";
-    case ErrorCode::kNoSolutionInFront: return "no_solution_in_front";
-    case ErrorCode::kTooFewInliers: return "too_few_inliers";
-    case ErrorCode::kDegenerateGeometry: return "degenerate_geometry";
+    case ErrorCode::kInvalidCamera:
+      return "invalid_camera";
+    case ErrorCode::kTooFewCorrespondences:
+      return "too_few_correspondences";
+    case ErrorCode::kNonFinitePixel:
+      return "non_finite_pixel";
+    case ErrorCode::kPixelOutOfImage:
+      return "pixel_out_of_image";
+    case ErrorCode::kPixelNotBackProjectable:
+      return "pixel_not_back_projectable";
+    case ErrorCode::kDuplicateCorrespondence:
+      return "duplicate_correspondence";
+    case ErrorCode::kTargetModelSizeMismatch:
+      return "target_model_size_mismatch";
+    case ErrorCode::kInvalidTargetModel:
+      return "invalid_target_model";
+    case ErrorCode::kInvalidScale:
+      return "invalid_scale";
+    case ErrorCode::kNoSolutionInFront:
+      return "no_solution_in_front";
+    case ErrorCode::kTooFewInliers:
+      return "too_few_inliers";
+    case ErrorCode::kDegenerateGeometry:
+      return "degenerate_geometry";
   }
   return "unknown";
 }

@@ -4,10 +4,9 @@
 // run the eight-point algorithm on the points lifted to the virtual plane —
 // bearings are the same rays, and also serve rays beyond 90 degrees).
 
+#include <Eigen/Core>
 #include <array>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "vsplan/core/two_view_geometry.h"
 
@@ -17,8 +16,7 @@ namespace vsplan {
 // the correspondences `indices` (>= 8), then the projection onto the essential
 // manifold (singular values (s, s, 0)). Returns nothing when the data is rank
 // deficient beyond repair.
-std::vector<Eigen::Matrix3d> EightPointEssential(const std::vector<BearingPair>& pairs,
-                                                 const std::vector<int>& indices,
+std::vector<Eigen::Matrix3d> EightPointEssential(const std::vector<BearingPair>& pairs, const std::vector<int>& indices,
                                                  const Eigen::Matrix3d& conditioning_initial,
                                                  const Eigen::Matrix3d& conditioning_desired);
 

@@ -3,9 +3,8 @@
 // f_initial ~ H f_desired, H = R + t n^T / d for the plane n^T p_desired = d
 // (Chesi 2009 §3.3; Malis & Vargas 2007).
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "vsplan/core/two_view_geometry.h"
 
@@ -14,19 +13,17 @@ namespace vsplan {
 // Normalized DLT (Hartley & Zisserman Alg. 4.2) on `indices` (>= 4). The
 // result is scaled so that its middle singular value is 1 and the points map
 // to their own rays (f_initial . H f_desired > 0 for most of them).
-std::vector<Eigen::Matrix3d> DltHomography(const std::vector<BearingPair>& pairs,
-                                           const std::vector<int>& indices,
+std::vector<Eigen::Matrix3d> DltHomography(const std::vector<BearingPair>& pairs, const std::vector<int>& indices,
                                            const Eigen::Matrix3d& conditioning_initial,
                                            const Eigen::Matrix3d& conditioning_desired);
 
 // Symmetric transfer error as a distance in the joint image space (pixels):
 // half the root sum of squares of the angular transfer errors in the two
 // views, each times its px/rad scale.
-double HomographyTransferErrorPx(const Eigen::Matrix3d& H, const Eigen::Matrix3d& H_inverse,
-                                 const BearingPair& pair);
+double HomographyTransferErrorPx(const Eigen::Matrix3d& H, const Eigen::Matrix3d& H_inverse, const BearingPair& pair);
 
 struct PlanarPose {
-  RelativePose pose;              // |t| = 1 (or 0 for no translation)
+  RelativePose pose;               // |t| = 1 (or 0 for no translation)
   Eigen::Vector3d normal_desired;  // unit plane normal, desired frame
 };
 

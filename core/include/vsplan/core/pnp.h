@@ -6,10 +6,9 @@
 // is a pinhole with K = I, through OpenCV; points whose initial ray has
 // Z <= 0 cannot be used there and are left to the pixel-space refinement.
 
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "vsplan/core/camera.h"
 #include "vsplan/core/two_view_geometry.h"
@@ -18,14 +17,13 @@ namespace vsplan {
 
 // Up to four P3P solutions from three correspondences (Gao et al. 2003).
 std::vector<RelativePose> SolveP3p(const std::vector<Eigen::Vector2d>& virtual_initial,
-                                   const std::vector<Eigen::Vector3d>& model_desired,
-                                   const std::vector<int>& indices);
+                                   const std::vector<Eigen::Vector3d>& model_desired, const std::vector<int>& indices);
 
 // EPnP (Lepetit et al. 2009) for a general model, IPPE (Collins & Bartoli
 // 2014) for a planar one, on `indices` (>= 4).
 std::optional<RelativePose> SolvePnp(const std::vector<Eigen::Vector2d>& virtual_initial,
-                                     const std::vector<Eigen::Vector3d>& model_desired,
-                                     const std::vector<int>& indices, bool planar_model);
+                                     const std::vector<Eigen::Vector3d>& model_desired, const std::vector<int>& indices,
+                                     bool planar_model);
 
 // Initial-view pixel error of one model point, +inf when not projectable.
 double PnpReprojectionErrorPx(const UnifiedCamera& camera, const RelativePose& pose,

@@ -18,11 +18,10 @@
 //
 // Thread-safety: a pure function; safe to call concurrently.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "vsplan/core/camera.h"
 #include "vsplan/core/result.h"
@@ -30,7 +29,7 @@
 namespace vsplan {
 
 struct EstimationProblem {
-  CameraIntrinsics camera;                 // the intrinsics the user believes
+  CameraIntrinsics camera;                      // the intrinsics the user believes
   std::vector<Eigen::Vector2d> pixels_initial;  // px, one per correspondence
   std::vector<Eigen::Vector2d> pixels_desired;  // px, same order
   // Optional metric target model: the points in the desired camera frame, in
@@ -44,11 +43,11 @@ struct EstimationOptions {
   // Inlier threshold on the residual, a distance in the joint image space of
   // both views (pixels); 4 px keeps 2-sigma inliers at 2 px of noise.
   double ransac_threshold_px = 4.0;
-  double ransac_confidence = 0.999;    // stop when an outlier-free sample was drawn with this probability
+  double ransac_confidence = 0.999;  // stop when an outlier-free sample was drawn with this probability
   int ransac_max_iterations = 1000;
-  std::uint64_t ransac_seed = 0x5eed;  // same seed, same answer
-  double expected_noise_px = 1.0;      // sigma of the pixel noise assumed by GRIC model selection
-  bool refine = true;                  // joint reprojection-error refinement
+  std::uint64_t ransac_seed = 0x5eed;   // same seed, same answer
+  double expected_noise_px = 1.0;       // sigma of the pixel noise assumed by GRIC model selection
+  bool refine = true;                   // joint reprojection-error refinement
   int refinement_max_iterations = 100;  // per Levenberg–Marquardt run
 };
 

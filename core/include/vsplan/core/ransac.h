@@ -13,7 +13,7 @@
 namespace vsplan {
 
 struct RansacOptions {
-  double threshold = 1.0;        // inlier threshold, in the residual's unit
+  double threshold = 1.0;  // inlier threshold, in the residual's unit
   double confidence = 0.999;
   int max_iterations = 1000;
   std::uint64_t seed = 0;
@@ -42,8 +42,8 @@ inline int RansacIterationsNeeded(double inlier_ratio, int sample_size, double c
 // `residual(model, i)` the residual of correspondence i. When num_points ==
 // sample_size the one sample is all points.
 template <class Model, class Solve, class Residual>
-std::optional<RansacResult<Model>> Ransac(int num_points, int sample_size, const Solve& solve,
-                                          const Residual& residual, const RansacOptions& options) {
+std::optional<RansacResult<Model>> Ransac(int num_points, int sample_size, const Solve& solve, const Residual& residual,
+                                          const RansacOptions& options) {
   if (num_points < sample_size) return std::nullopt;
   std::mt19937_64 rng(options.seed);
   std::vector<int> indices(num_points);

@@ -23,8 +23,8 @@ struct Error {
 template <class T>
 class Result {
  public:
-  Result(T value) : storage_(std::move(value)) {}         // NOLINT: implicit by design
-  Result(Error error) : storage_(std::move(error)) {}     // NOLINT: implicit by design
+  Result(T value) : storage_(std::move(value)) {}      // NOLINT: implicit by design
+  Result(Error error) : storage_(std::move(error)) {}  // NOLINT: implicit by design
 
   bool ok() const { return std::holds_alternative<T>(storage_); }
   explicit operator bool() const { return ok(); }

@@ -2,9 +2,8 @@
 // Pure rotation between the views (no parallax): f_initial = R f_desired, the
 // infinite homography of a calibrated camera is R itself.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "vsplan/core/two_view_geometry.h"
 

@@ -3,11 +3,10 @@
 // instances of SyntheticScene, and tests and benchmarks generate more.
 // Frames as in pose_estimation.h.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "vsplan/core/camera.h"
 #include "vsplan/core/pose_estimation.h"

@@ -4,9 +4,8 @@
 // of one target point in the two cameras; p_initial = R p_desired + t with
 // R = R_initial_desired, t = t_initial_desired.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace vsplan {
 

@@ -15,9 +15,8 @@
 // Levenberg–Marquardt with the Schur complement on the points (Triggs et al.
 // 2000 §6.1): each iteration costs O(number of points).
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "vsplan/core/camera.h"
 
