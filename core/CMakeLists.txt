@@ -11,6 +11,7 @@ add_library(vsplan_core
   src/two_view_refinement.cc
   src/pose_estimation.cc
   src/synthetic_scene.cc
+  src/camera_path.cc
 )
 add_library(vsplan::core ALIAS vsplan_core)
 target_include_directories(vsplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
