@@ -114,7 +114,6 @@ struct ModelFit {
   Eigen::Matrix3d matrix = Eigen::Matrix3d::Identity();  // E, H or R
   std::vector<bool> inliers;
   int num_inliers = 0;
-  double gric = std::numeric_limits<double>::infinity();
   double msac = std::numeric_limits<double>::infinity();  // sum of min(r^2, threshold^2), px^2
   // Other usable hypotheses of the same model, best first: the refinement
   // starts from each and keeps the best (weak geometry has local minima).
@@ -151,9 +150,9 @@ double LinearThresholdPx(const EstimationOptions& options) {
 }
 
 // RANSAC (with its local least-squares refits), then the hypotheses of
-// another solver, if any, compete on the same MSAC score; GRIC on all points.
+// another solver, if any, compete on the same MSAC score.
 template <class Fit, class Residual>
-std::optional<ModelFit> FitModel(EstimationMethod method, int sample_size, GricModel gric_model,
+std::optional<ModelFit> FitModel(EstimationMethod method, int sample_size,
                                  const std::vector<BearingPair>& pairs, const Fit& fit, const Residual& residual,
                                  const EstimationOptions& options,
                                  const std::vector<Eigen::Matrix3d>& other_hypotheses = {}) {
@@ -171,15 +170,13 @@ std::optional<ModelFit> FitModel(EstimationMethod method, int sample_size, GricM
     candidate.method = method;
     candidate.matrix = matrix;
     candidate.inliers.assign(n, false);
-    std::vector<double> residuals(n);
     candidate.msac = 0.0;
     for (int i = 0; i < n; ++i) {
-      residuals[i] = residual(matrix, i);
-      candidate.inliers[i] = residuals[i] < threshold;
+      const double r = residual(matrix, i);
+      candidate.inliers[i] = r < threshold;
       candidate.num_inliers += candidate.inliers[i] ? 1 : 0;
-      candidate.msac += candidate.inliers[i] ? residuals[i] * residuals[i] : threshold * threshold;
+      candidate.msac += candidate.inliers[i] ? r * r : threshold * threshold;
     }
-    candidate.gric = Gric(residuals, options.expected_noise_px, gric_model);
     return candidate;
   };
   std::vector<ModelFit> ranked = {evaluate(ransac->model)};
@@ -209,8 +206,7 @@ std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, cons
     return EightPointEssential(pairs, indices, c.initial, c.desired);
   };
   const auto residual = [&](const Eigen::Matrix3d& E, int i) { return EssentialSampsonErrorPx(E, pairs[i]); };
-  std::optional<ModelFit> eight_point = FitModel(EstimationMethod::kEssential, kMinCorrespondencesEssential,
-                                                 kGricEssential, pairs, fit, residual, options);
+  std::optional<ModelFit> eight_point = FitModel(EstimationMethod::kEssential, kMinCorrespondencesEssential, pairs, fit, residual, options);
   // Weak geometry (some correspondences beyond the threshold or residuals of
   // pixels): OpenCV's five-point hypotheses join the eight-point ones.
   constexpr double kWeakInlierShare = 0.9;
@@ -219,7 +215,7 @@ std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, cons
   if (eight_point && eight_point->num_inliers >= kWeakInlierShare * n && rms < options.ransac_threshold_px) {
     return eight_point;
   }
-  return FitModel(EstimationMethod::kEssential, kMinCorrespondencesEssential, kGricEssential, pairs, fit, residual,
+  return FitModel(EstimationMethod::kEssential, kMinCorrespondencesEssential, pairs, fit, residual,
                   options, FivePointEssentialOpenCv(pairs, LinearThresholdPx(options)));
 }
 
@@ -229,7 +225,7 @@ std::optional<ModelFit> FitPlane(const std::vector<BearingPair>& pairs, const Co
   const auto residual = [&](const Eigen::Matrix3d& H, int i) {
     return HomographyTransferErrorPx(H, H.inverse(), pairs[i]);
   };
-  return FitModel(EstimationMethod::kHomography, kMinCorrespondencesPlanar, kGricHomography, pairs, fit, residual,
+  return FitModel(EstimationMethod::kHomography, kMinCorrespondencesPlanar, pairs, fit, residual,
                   options);
 }
 
@@ -238,7 +234,7 @@ std::optional<ModelFit> FitPureRotation(const std::vector<BearingPair>& pairs, c
     return std::vector<Eigen::Matrix3d>{FitRotation(pairs, indices)};
   };
   const auto residual = [&](const Eigen::Matrix3d& R, int i) { return RotationTransferErrorPx(R, pairs[i]); };
-  return FitModel(EstimationMethod::kPureRotation, 2, kGricRotation, pairs, fit, residual, options);
+  return FitModel(EstimationMethod::kPureRotation, 2, pairs, fit, residual, options);
 }
 
 // Cheirality votes of the inliers under `pose`: a point votes when its rays
