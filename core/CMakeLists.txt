@@ -11,6 +11,8 @@ add_library(vsplan_core
   src/two_view_refinement.cc
   src/pose_estimation.cc
   src/synthetic_scene.cc
+  src/polynomial.cc
+  src/interval_minimum.cc
   src/camera_path.cc
 )
 add_library(vsplan::core ALIAS vsplan_core)
