@@ -41,6 +41,23 @@ std::vector<Vector> WithBoundaryConditions(const Vector& start, const Vector& en
   return coefficients;
 }
 
+// E(r) of Chesi (18) for any ring with +, -, * and scalar * (double or
+// Polynomial): entry (i, j) of the matrix, row-major.
+template <class T>
+std::array<T, 9> EulerMatrixEntries(const T& a, const T& b, const T& c, const T& d) {
+  return {a * a - b * b - c * c + d * d, 2.0 * (a * b - c * d),          2.0 * (a * c + b * d),
+          2.0 * (a * b + c * d),         -a * a + b * b - c * c + d * d, 2.0 * (b * c - a * d),
+          2.0 * (a * c - b * d),         2.0 * (b * c + a * d),          -a * a - b * b + c * c + d * d};
+}
+
+// The k-th component of vector coefficients as a scalar polynomial.
+template <class Vector>
+Polynomial ComponentPolynomial(const std::vector<Vector>& coefficients, int k) {
+  std::vector<double> scalars;
+  for (const Vector& coefficient : coefficients) scalars.push_back(coefficient(k));
+  return Polynomial(scalars);
+}
+
 }  // namespace
 
 Eigen::Vector4d EulerParametersOf(const Eigen::Matrix3d& R) {
@@ -50,17 +67,12 @@ Eigen::Vector4d EulerParametersOf(const Eigen::Matrix3d& R) {
 }
 
 Eigen::Matrix3d EulerMatrix(const Eigen::Vector4d& r) {
-  const double a = r(0), b = r(1), c = r(2), d = r(3);
-  Eigen::Matrix3d E;
-  E << a * a - b * b - c * c + d * d, 2.0 * (a * b - c * d), 2.0 * (a * c + b * d),  //
-      2.0 * (a * b + c * d), -a * a + b * b - c * c + d * d, 2.0 * (b * c - a * d),  //
-      2.0 * (a * c - b * d), 2.0 * (b * c + a * d), -a * a - b * b + c * c + d * d;
-  return E;
+  const std::array<double, 9> entries = EulerMatrixEntries(r(0), r(1), r(2), r(3));
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(entries.data());
 }
 
 CameraPath::CameraPath(const Eigen::Matrix3d& R_initial_desired, const Eigen::Vector3d& t_initial_desired,
-                       int rotation_degree, int translation_degree,
-                       const std::vector<Eigen::Vector4d>& free_rotation,
+                       int rotation_degree, int translation_degree, const std::vector<Eigen::Vector4d>& free_rotation,
                        const std::vector<Eigen::Vector3d>& free_translation)
     : rotation_coefficients_(WithBoundaryConditions<Eigen::Vector4d>(
           Eigen::Vector4d(0.0, 0.0, 0.0, 1.0), EulerParametersOf(R_initial_desired), rotation_degree, free_rotation)),
@@ -107,6 +119,28 @@ Eigen::Vector3d CameraPath::AngularRateCamera(double w) const {
 
 Eigen::Vector3d CameraPath::ScaledPointInCamera(const Eigen::Vector3d& h_initial, double w) const {
   return EulerMatrix(EulerParameters(w)).transpose() * (h_initial - t_initial_camera(w));
+}
+
+std::array<Polynomial, 4> CameraPath::EulerParameterPolynomials() const {
+  return {ComponentPolynomial(rotation_coefficients_, 0), ComponentPolynomial(rotation_coefficients_, 1),
+          ComponentPolynomial(rotation_coefficients_, 2), ComponentPolynomial(rotation_coefficients_, 3)};
+}
+
+std::array<Polynomial, 3> CameraPath::TranslationPolynomials() const {
+  return {ComponentPolynomial(translation_coefficients_, 0), ComponentPolynomial(translation_coefficients_, 1),
+          ComponentPolynomial(translation_coefficients_, 2)};
+}
+
+std::array<Polynomial, 3> CameraPath::ScaledPointPolynomials(const Eigen::Vector3d& h_initial) const {
+  const std::array<Polynomial, 4> r = EulerParameterPolynomials();
+  const std::array<Polynomial, 9> E = EulerMatrixEntries(r[0], r[1], r[2], r[3]);
+  const std::array<Polynomial, 3> t = TranslationPolynomials();
+  std::array<Polynomial, 3> offset;
+  for (int j = 0; j < 3; ++j) offset[j] = Polynomial({h_initial(j)}) - t[j];
+  // c_i = sum_j E_ji (h_j - t_j): the transpose of E applied to h - t.
+  std::array<Polynomial, 3> c;
+  for (int i = 0; i < 3; ++i) c[i] = E[i] * offset[0] + E[3 + i] * offset[1] + E[6 + i] * offset[2];
+  return c;
 }
 
 }  // namespace vsplan

@@ -2,11 +2,11 @@
 
 #include "vsplan/core/camera_path.h"
 
-#include <cmath>
-#include <random>
+#include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <gtest/gtest.h>
+#include <cmath>
+#include <random>
 
 #include "vsplan/core/rotation.h"
 
@@ -122,9 +122,31 @@ TEST(CameraPath, ScaledPointIsTheCameraFramePointTimesTheNormSquared) {
   for (int k = 0; k < 10; ++k) {
     const CameraPath path = RandomPath(rng, 2, 3);
     for (double w : {0.0, 0.5, 1.0}) {
-      const Eigen::Vector3d expected = path.EulerParameters(w).squaredNorm() * path.R_initial_camera(w).transpose() *
-                                       (h - path.t_initial_camera(w));
+      const Eigen::Vector3d expected =
+          path.EulerParameters(w).squaredNorm() * path.R_initial_camera(w).transpose() * (h - path.t_initial_camera(w));
       EXPECT_LT((path.ScaledPointInCamera(h, w) - expected).norm(), 1e-13);
+    }
+  }
+}
+
+TEST(CameraPath, PolynomialsEvaluateToThePathAndHaveTheStatedDegrees) {
+  std::mt19937_64 rng(6);
+  const Eigen::Vector3d h(-0.1, 0.25, 0.8);
+  for (int sigma = 1; sigma <= 3; ++sigma) {
+    for (int tau = 1; tau <= 3; ++tau) {
+      const CameraPath path = RandomPath(rng, sigma, tau);
+      const auto r = path.EulerParameterPolynomials();
+      const auto t = path.TranslationPolynomials();
+      const auto c = path.ScaledPointPolynomials(h);
+      EXPECT_LE(c[0].Degree(), 2 * sigma + tau);
+      for (double w : {0.0, 0.2, 0.65, 1.0}) {
+        const Eigen::Vector3d c_w = path.ScaledPointInCamera(h, w);
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_NEAR(c[k].Evaluate(w), c_w(k), 1e-13) << sigma << tau << " " << w;
+          EXPECT_NEAR(t[k].Evaluate(w), path.t_initial_camera(w)(k), 1e-15);
+        }
+        for (int k = 0; k < 4; ++k) EXPECT_NEAR(r[k].Evaluate(w), path.EulerParameters(w)(k), 1e-15);
+      }
     }
   }
 }

@@ -14,9 +14,11 @@
 // coefficients (r_1 .. r_{sigma-1}, t_1 .. t_{tau-1}) are the decision
 // variables; the top coefficients absorb the boundary conditions.
 
+#include <Eigen/Core>
+#include <array>
 #include <vector>
 
-#include <Eigen/Core>
+#include "vsplan/core/polynomial.h"
 
 namespace vsplan {
 
@@ -33,8 +35,8 @@ class CameraPath {
   // free coefficients (sigma - 1 vectors of 4 and tau - 1 vectors of 3;
   // empty = the straight line of Chesi (26) when the degrees are 1, or zeros).
   // Precondition (checked): the sizes match the degrees.
-  CameraPath(const Eigen::Matrix3d& R_initial_desired, const Eigen::Vector3d& t_initial_desired,
-             int rotation_degree, int translation_degree, const std::vector<Eigen::Vector4d>& free_rotation = {},
+  CameraPath(const Eigen::Matrix3d& R_initial_desired, const Eigen::Vector3d& t_initial_desired, int rotation_degree,
+             int translation_degree, const std::vector<Eigen::Vector4d>& free_rotation = {},
              const std::vector<Eigen::Vector3d>& free_translation = {});
 
   int rotation_degree() const { return static_cast<int>(rotation_coefficients_.size()) - 1; }
@@ -58,6 +60,13 @@ class CameraPath {
   // factor changes no sign and no ratio, so every visibility constraint is a
   // polynomial inequality in w.
   Eigen::Vector3d ScaledPointInCamera(const Eigen::Vector3d& h_initial, double w) const;
+
+  // The same quantities as polynomials in w, for the certification of a
+  // constraint over the whole interval: r(w) (degree sigma), t(w) (degree
+  // tau) and c(w) (degree 2 sigma + tau).
+  std::array<Polynomial, 4> EulerParameterPolynomials() const;
+  std::array<Polynomial, 3> TranslationPolynomials() const;
+  std::array<Polynomial, 3> ScaledPointPolynomials(const Eigen::Vector3d& h_initial) const;
 
  private:
   std::vector<Eigen::Vector4d> rotation_coefficients_;
