@@ -14,6 +14,7 @@ add_library(vsplan_core
   src/polynomial.cc
   src/interval_minimum.cc
   src/camera_path.cc
+  src/path_margins.cc
 )
 add_library(vsplan::core ALIAS vsplan_core)
 target_include_directories(vsplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
