@@ -550,13 +550,13 @@ Eigen::Vector3d FitPlaneThroughOrigin(const std::vector<Eigen::Vector3d>& points
 }
 
 TwoViewCandidate RefineFrom(const UnifiedCamera& camera, const EstimationProblem& problem,
-                            const std::vector<BearingPair>& pairs, const ModelFit& fit, const LinearEstimate* linear,
+                            const std::vector<BearingPair>& pairs, const ModelFit& fit, const LinearEstimate& linear,
                             const EstimationOptions& options) {
   TwoViewCandidate candidate;
   candidate.fit = fit;
-  candidate.linear = *linear;
-  candidate.inliers = linear->inliers;
-  candidate.state = {linear->pose.R_initial_desired, linear->pose.t_initial_desired, linear->points_initial};
+  candidate.linear = linear;
+  candidate.inliers = linear.inliers;
+  candidate.state = {linear.pose.R_initial_desired, linear.pose.t_initial_desired, linear.points_initial};
   const TranslationModel model = RefinementModel(fit.method);
   if (model == TranslationModel::kPlanar) {
     candidate.state.plane_initial = FitPlaneThroughOrigin(candidate.state.points_initial, candidate.inliers);
@@ -619,7 +619,7 @@ Result<TwoViewCandidate> BuildCandidate(const UnifiedCamera& camera, const Estim
   if (starts.empty()) return *first_error;
   std::vector<TwoViewCandidate> refined;
   for (const LinearEstimate& start : starts)
-    refined.push_back(RefineFrom(camera, problem, pairs, fit, &start, options));
+    refined.push_back(RefineFrom(camera, problem, pairs, fit, start, options));
   size_t best = 0;
   for (size_t k = 1; k < refined.size(); ++k) {
     if (refined[k].msac < refined[best].msac) best = k;
