@@ -15,9 +15,23 @@ add_library(vsplan_core
   src/interval_minimum.cc
   src/camera_path.cc
   src/path_margins.cc
+  src/planning_scene.cc
+  src/constraint_atoms.cc
+  src/path_certificate.cc
+  src/plan.cc
+  src/solver_lock.cc
+  src/maxmin_planner.cc
+  src/sos_planner.cc src/sos_gram.cc src/sos_program.cc src/sos_csdp.cc
+  src/pbvs_planner.cc
+  src/pbvs_motion.cc
+  src/pbvs_certification.cc
+  src/qp_banded.cc
+  src/planner.cc
+  src/plan_pipeline.cc
+  src/plan_samples.cc
 )
 add_library(vsplan::core ALIAS vsplan_core)
 target_include_directories(vsplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vsplan_core
   PUBLIC Eigen3::Eigen
-  PRIVATE opencv_core opencv_calib3d vsplan_warnings)
+  PRIVATE opencv_core opencv_calib3d PkgConfig::IPOPT csdp::csdp vsplan_warnings)

@@ -1,6 +1,7 @@
 #include "vsplan/core/camera_path.h"
 
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "vsplan/core/result.h"
 #include "vsplan/core/rotation.h"
@@ -78,6 +79,37 @@ CameraPath::CameraPath(const Eigen::Matrix3d& R_initial_desired, const Eigen::Ve
           Eigen::Vector4d(0.0, 0.0, 0.0, 1.0), EulerParametersOf(R_initial_desired), rotation_degree, free_rotation)),
       translation_coefficients_(WithBoundaryConditions<Eigen::Vector3d>(Eigen::Vector3d::Zero(), t_initial_desired,
                                                                         translation_degree, free_translation)) {}
+
+CameraPath CameraPath::FromFreeCoefficients(const Eigen::Matrix3d& R_initial_desired,
+                                            const Eigen::Vector3d& t_initial_desired, int rotation_degree,
+                                            int translation_degree, const Eigen::VectorXd& x) {
+  VSPLAN_CHECK(rotation_degree >= 1 && translation_degree >= 1);
+  VSPLAN_CHECK(x.size() == FreeCoefficientCount(rotation_degree, translation_degree));
+  std::vector<Eigen::Vector4d> free_rotation;
+  std::vector<Eigen::Vector3d> free_translation;
+  for (int i = 0; i < rotation_degree - 1; ++i) free_rotation.push_back(x.segment<4>(4 * i));
+  const int offset = 4 * (rotation_degree - 1);
+  for (int i = 0; i < translation_degree - 1; ++i) free_translation.push_back(x.segment<3>(offset + 3 * i));
+  return CameraPath(R_initial_desired, t_initial_desired, rotation_degree, translation_degree, free_rotation,
+                    free_translation);
+}
+
+Eigen::VectorXd CameraPath::FreeCoefficients() const {
+  Eigen::VectorXd x(FreeCoefficientCount());
+  const int sigma = rotation_degree();
+  for (int i = 1; i < sigma; ++i) x.segment<4>(4 * (i - 1)) = rotation_coefficients_[i];
+  for (int i = 1; i < translation_degree(); ++i)
+    x.segment<3>(4 * (sigma - 1) + 3 * (i - 1)) = translation_coefficients_[i];
+  return x;
+}
+
+double CameraPath::FreeCoefficientWeight(int i, int degree, double w) {
+  double w_i = 1.0;
+  for (int k = 0; k < i; ++k) w_i *= w;
+  double w_degree = w_i;
+  for (int k = i; k < degree; ++k) w_degree *= w;
+  return w_i - w_degree;
+}
 
 Eigen::Vector4d CameraPath::EulerParameters(double w) const {
   return EvaluateVectorPolynomial(rotation_coefficients_, w);

@@ -39,6 +39,23 @@ class CameraPath {
              int translation_degree, const std::vector<Eigen::Vector4d>& free_rotation = {},
              const std::vector<Eigen::Vector3d>& free_translation = {});
 
+  // The path with the free coefficients stacked in one vector x: the free
+  // rotation coefficients r_1 .. r_{sigma-1} (4 each) then the free
+  // translation coefficients t_1 .. t_{tau-1} (3 each), the decision variables
+  // of the planners. Precondition (checked): x.size() == FreeCoefficientCount.
+  static CameraPath FromFreeCoefficients(const Eigen::Matrix3d& R_initial_desired,
+                                         const Eigen::Vector3d& t_initial_desired, int rotation_degree,
+                                         int translation_degree, const Eigen::VectorXd& x);
+  static int FreeCoefficientCount(int rotation_degree, int translation_degree) {
+    return 4 * (rotation_degree - 1) + 3 * (translation_degree - 1);
+  }
+  int FreeCoefficientCount() const { return FreeCoefficientCount(rotation_degree(), translation_degree()); }
+  Eigen::VectorXd FreeCoefficients() const;
+  // d r(w) / d r_i = d t(w) / d t_i = w^i - w^degree (the top coefficient
+  // absorbs the boundary condition, Chesi (25)): the weight of free
+  // coefficient i (1-based) of a path of the given degree at w.
+  static double FreeCoefficientWeight(int i, int degree, double w);
+
   int rotation_degree() const { return static_cast<int>(rotation_coefficients_.size()) - 1; }
   int translation_degree() const { return static_cast<int>(translation_coefficients_.size()) - 1; }
   // All coefficients, lowest degree first (the free ones in the middle).

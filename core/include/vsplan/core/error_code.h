@@ -21,6 +21,11 @@ enum class ErrorCode {
   kNoSolutionInFront,   // no pose puts the points in front of both cameras
   kTooFewInliers,       // RANSAC kept fewer inliers than the method needs
   kDegenerateGeometry,  // e.g. all points collinear: no pose can be recovered
+  // Planning input.
+  kScaleRequired,          // obstacles, workspace or min depth without metric translation
+  kInvalidConstraint,      // a constraint value is non-finite, negative or a zero normal
+  kInvalidPlannerOptions,  // degree out of range, non-positive time limit or sample period
+  kMethodUnsupported,      // the planner cannot plan this scene (e.g. pbvs without metric pose)
 };
 
 constexpr std::string_view ErrorCodeName(ErrorCode code) {
@@ -49,6 +54,14 @@ constexpr std::string_view ErrorCodeName(ErrorCode code) {
       return "too_few_inliers";
     case ErrorCode::kDegenerateGeometry:
       return "degenerate_geometry";
+    case ErrorCode::kScaleRequired:
+      return "scale_required";
+    case ErrorCode::kInvalidConstraint:
+      return "invalid_constraint";
+    case ErrorCode::kInvalidPlannerOptions:
+      return "invalid_planner_options";
+    case ErrorCode::kMethodUnsupported:
+      return "method_unsupported";
   }
   return "unknown";
 }

@@ -30,8 +30,9 @@
 namespace vsplan {
 
 // The largest degree accepted: binomials C(n, k) stay exact doubles up to
-// n = 56; 40 leaves room above the planner's ~4 sigma + 2 tau = 20.
-inline constexpr int kMaxCertifiedDegree = 40;
+// n = 56 (C(56, 28) < 2^53). The unified-lens image condition squares a surd
+// and reaches 6 (2 sigma + tau) + 2 (constraint_atoms.cc).
+inline constexpr int kMaxCertifiedDegree = 56;
 
 // The Bernstein coefficients of p on an interval as computed in double, each
 // with a rigorous bound: |coefficients[i] - exact b_i| <= error_bounds[i].

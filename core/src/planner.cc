@@ -1,0 +1,60 @@
+#include "vsplan/core/planner.h"
+
+#include <cmath>
+#include <string>
+
+#include "vsplan/core/constraint_atoms.h"
+#include "vsplan/core/interval_minimum.h"
+#include "vsplan/core/maxmin_planner.h"
+#include "vsplan/core/pbvs_planner.h"
+#include "vsplan/core/sos_planner.h"
+
+namespace vsplan {
+
+namespace {
+
+Error InvalidOptions(const std::string& message) { return {ErrorCode::kInvalidPlannerOptions, message}; }
+
+bool IsPositive(double value) { return std::isfinite(value) && value > 0.0; }
+
+}  // namespace
+
+std::optional<Error> ValidatePlannerOptions(const PlanningScene& scene, const PlannerOptions& options) {
+  for (const auto& [name, degree] : {std::pair{"rotation_degree", options.rotation_degree},
+                                     std::pair{"translation_degree", options.translation_degree}}) {
+    if (degree < 1 || degree > kMaxPathDegree)
+      return InvalidOptions(std::string(name) + " must be in 1.." + std::to_string(kMaxPathDegree) + ", got " +
+                            std::to_string(degree));
+  }
+  if (!IsPositive(options.time_limit_ms)) return InvalidOptions("time_limit_ms must be a finite number > 0");
+  if (!IsPositive(options.sample_period_s)) return InvalidOptions("sample_period_s must be a finite number > 0");
+  if (options.horizon_steps < 1 || options.horizon_steps > kMaxHorizonSteps)
+    return InvalidOptions("horizon_steps must be in 1.." + std::to_string(kMaxHorizonSteps));
+  if (options.method != PlannerMethod::kPbvs &&
+      CertificationDegree(scene.camera, options.rotation_degree, options.translation_degree) > kMaxCertifiedDegree)
+    return InvalidOptions(
+        "rotation_degree " + std::to_string(options.rotation_degree) + " with translation_degree " +
+        std::to_string(options.translation_degree) +
+        " is too high to certify on this lens (the exact unified-model image condition would need "
+        "polynomials of degree " +
+        std::to_string(CertificationDegree(scene.camera, options.rotation_degree, options.translation_degree)) + " > " +
+        std::to_string(kMaxCertifiedDegree) + "); lower a degree");
+  return std::nullopt;
+}
+
+Result<Plan> PlanCameraMotion(const PlanningScene& scene, const PlanConstraints& constraints,
+                              const PlannerOptions& options) {
+  if (std::optional<Error> error = ValidatePlanConstraints(scene, constraints)) return *error;
+  if (std::optional<Error> error = ValidatePlannerOptions(scene, options)) return *error;
+  switch (options.method) {
+    case PlannerMethod::kMaxMin:
+      return PlanMaxMin(scene, constraints, options);
+    case PlannerMethod::kSos:
+      return PlanSos(scene, constraints, options);
+    case PlannerMethod::kPbvs:
+      return PlanPbvs(scene, constraints, options);
+  }
+  return Error{ErrorCode::kInvalidPlannerOptions, "unknown planner method"};
+}
+
+}  // namespace vsplan

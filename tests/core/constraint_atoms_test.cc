@@ -1,0 +1,180 @@
+// Constraint atoms: pointwise values and Jacobians against the camera model
+// and central differences; exact minima over the path against dense sampling
+// (10^4 points) of the corrected image trajectory through the real lens.
+
+#include "vsplan/core/constraint_atoms.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "vsplan/core/interval_minimum.h"
+#include "vsplan/core/path_certificate.h"
+#include "vsplan/core/rotation.h"
+
+namespace vsplan {
+namespace {
+
+constexpr int kSamples = 10000;
+
+// A scene in front of the camera with made-up measured pixels (so that the
+// Chesi (28) corrections are not zero).
+PlanningScene RandomScene(std::mt19937_64& rng, const CameraIntrinsics& intrinsics) {
+  std::uniform_real_distribution<double> lateral(-0.25, 0.25), depth(0.9, 1.4), small(-0.12, 0.12), px(-3, 3);
+  PlanningScene scene;
+  scene.camera = UnifiedCamera(intrinsics);
+  scene.R_initial_desired = ExpSO3(Eigen::Vector3d(small(rng), small(rng), 3 * small(rng)));
+  scene.t_initial_desired = Eigen::Vector3d(small(rng), small(rng), small(rng));
+  scene.metric = true;
+  for (int i = 0; i < 5; ++i) {
+    const Eigen::Vector3d h(lateral(rng), lateral(rng), depth(rng));
+    scene.points_initial.push_back(h);
+    scene.pixel_correction_initial.push_back(Eigen::Vector2d(px(rng), px(rng)));
+    scene.pixel_correction_desired.push_back(Eigen::Vector2d(px(rng), px(rng)));
+    const Eigen::Vector3d h_desired = scene.R_initial_desired.transpose() * (h - scene.t_initial_desired);
+    scene.pixels_initial.push_back(*scene.camera.Project(h) + scene.pixel_correction_initial.back());
+    scene.pixels_desired.push_back(*scene.camera.Project(h_desired) + scene.pixel_correction_desired.back());
+    scene.correspondence_index.push_back(i);
+  }
+  scene.depth_scale = 1.1;
+  return scene;
+}
+
+CameraPath RandomPath(std::mt19937_64& rng, const PlanningScene& scene, int sigma, int tau) {
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  Eigen::VectorXd x(CameraPath::FreeCoefficientCount(sigma, tau));
+  for (int i = 0; i < x.size(); ++i) x(i) = u(rng);
+  return CameraPath::FromFreeCoefficients(scene.R_initial_desired, scene.t_initial_desired, sigma, tau, x);
+}
+
+PlanConstraints SomeConstraints() {
+  PlanConstraints constraints;
+  constraints.image_margin_px = 5.0;
+  constraints.min_depth_m = 0.2;
+  constraints.obstacles = {{Eigen::Vector3d(0.05, 0.02, 0.04), 0.03}};
+  constraints.workspace = {{Eigen::Vector3d(0.0, 0.0, -2.0), -0.5}};
+  return constraints;
+}
+
+// The atom's value straight from the pose, the camera projection and the
+// correction (independent of EvaluateAtoms' Jacobian bookkeeping).
+double DirectValue(const CameraPath& path, const PlanningScene& scene, const ConstraintAtom& atom, double w) {
+  const Eigen::Matrix3d R = path.R_initial_camera(w);
+  const Eigen::Vector3d t = path.t_initial_camera(w);
+  const CameraIntrinsics& k = scene.camera.intrinsics();
+  switch (atom.kind) {
+    case ConstraintKind::kDepth:
+      return (R.transpose() * (scene.points_initial[atom.index] - t)).z();
+    case ConstraintKind::kObstacle:
+      return (t - atom.vector_initial).norm();
+    case ConstraintKind::kWorkspace:
+      return atom.vector_initial.dot(t) - atom.offset_m;
+    default:
+      break;
+  }
+  const Eigen::Vector2d p = *CorrectedPixel(scene, atom.index, R, t, w);
+  if (atom.kind == ConstraintKind::kDeadZone) return (p - Eigen::Vector2d(k.cx, k.cy)).norm();
+  switch (atom.side) {
+    case ImageSide::kLeft:
+      return p.x();
+    case ImageSide::kRight:
+      return k.width - 1.0 - p.x();
+    case ImageSide::kTop:
+      return p.y();
+    case ImageSide::kBottom:
+      return k.height - 1.0 - p.y();
+  }
+  return 0.0;
+}
+
+class ConstraintAtomsOnCamera : public ::testing::TestWithParam<CameraIntrinsics> {};
+
+TEST_P(ConstraintAtomsOnCamera, ValuesMatchTheCameraAndJacobiansMatchCentralDifferences) {
+  std::mt19937_64 rng(5);
+  const PlanningScene scene = RandomScene(rng, GetParam());
+  const std::vector<ConstraintAtom> atoms = BuildConstraintAtoms(scene, SomeConstraints());
+  for (int trial = 0; trial < 20; ++trial) {
+    const CameraPath path = RandomPath(rng, scene, 2 + trial % 2, 2 + (trial / 2) % 2);
+    const double w = (trial + 0.5) / 20.0;
+    Eigen::VectorXd values;
+    Eigen::MatrixXd jacobian;
+    ASSERT_TRUE(EvaluateAtoms(path, scene, atoms, w, &values, &jacobian));
+    const Eigen::VectorXd x = path.FreeCoefficients();
+    for (size_t a = 0; a < atoms.size(); ++a) {
+      EXPECT_NEAR(values(a), DirectValue(path, scene, atoms[a], w), 1e-9 * (1 + std::abs(values(a))));
+    }
+    const double h = 1e-6;
+    for (int j = 0; j < x.size(); ++j) {
+      Eigen::VectorXd plus = x, minus = x;
+      plus(j) += h;
+      minus(j) -= h;
+      Eigen::VectorXd v_plus, v_minus;
+      const auto at = [&](const Eigen::VectorXd& y) {
+        return CameraPath::FromFreeCoefficients(scene.R_initial_desired, scene.t_initial_desired,
+                                                path.rotation_degree(), path.translation_degree(), y);
+      };
+      EvaluateAtoms(at(plus), scene, atoms, w, &v_plus);
+      EvaluateAtoms(at(minus), scene, atoms, w, &v_minus);
+      const Eigen::VectorXd numeric = (v_plus - v_minus) / (2 * h);
+      for (size_t a = 0; a < atoms.size(); ++a)
+        EXPECT_NEAR(jacobian(a, j), numeric(a), 1e-5 * (1 + std::abs(numeric(a)))) << "atom " << a << " x" << j;
+    }
+  }
+}
+
+TEST_P(ConstraintAtomsOnCamera, MinimaAreNeverUndercutByDenseSampling) {
+  std::mt19937_64 rng(8);
+  double worst_gap = 0.0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const PlanningScene scene = RandomScene(rng, GetParam());
+    const std::vector<ConstraintAtom> atoms = BuildConstraintAtoms(scene, SomeConstraints());
+    int tau = 2 + trial % 2;
+    if (CertificationDegree(scene.camera, 2, tau) > kMaxCertifiedDegree) tau = 2;
+    const CameraPath path = RandomPath(rng, scene, 2, tau);
+    const std::vector<PathMargin> minima = AtomMinima(path, scene, atoms);
+    ASSERT_EQ(minima.size(), atoms.size());
+    for (size_t a = 0; a < atoms.size(); ++a) {
+      double sampled = std::numeric_limits<double>::infinity();
+      for (int i = 0; i <= kSamples; ++i)
+        sampled = std::min(sampled, DirectValue(path, scene, atoms[a], double(i) / kSamples));
+      const double scale = 1.0 + std::abs(sampled);
+      // Never below the certified minimum by more than 1e-9 relative ...
+      EXPECT_GE(sampled, minima[a].value - 1e-9 * scale) << "atom " << a << " trial " << trial;
+      // ... and the certified minimum is reached (the grid misses it by O(h^2)).
+      EXPECT_LE(sampled, minima[a].value + 1e-5 * scale) << "atom " << a << " trial " << trial;
+      EXPECT_NEAR(DirectValue(path, scene, atoms[a], minima[a].w), minima[a].value, 1e-9 * scale);
+      worst_gap = std::max(worst_gap, (minima[a].value - sampled) / scale);
+    }
+  }
+  RecordProperty("worst_relative_undercut", std::to_string(worst_gap));
+}
+
+INSTANTIATE_TEST_SUITE_P(Lenses, ConstraintAtomsOnCamera,
+                         ::testing::Values(CameraIntrinsics{500, 480, 320, 240, 0.5, 0.0, 640, 480, 0},
+                                           CameraIntrinsics{296.9, 298.4, 316.8, 254.9, 0.0, 1.291, 659, 432, 0},
+                                           CameraIntrinsics{296.9, 298.4, 316.8, 254.9, 0.0, 0.8, 659, 432, 40},
+                                           CameraIntrinsics{500, 480, 320, 240, 0.0, 0.0, 640, 480, 30}));
+
+TEST(PathCertificate, CertifiedOnlyWhenEveryMinimumMeetsItsRequirement) {
+  std::mt19937_64 rng(3);
+  const PlanningScene scene = RandomScene(rng, CameraIntrinsics{500, 480, 320, 240, 0.0, 0.0, 640, 480, 0});
+  PlanConstraints constraints;
+  constraints.image_margin_px = 5.0;
+  const CameraPath path(scene.R_initial_desired, scene.t_initial_desired, 1, 1);
+  const PathCertificate loose = CertifyPath(path, scene, BuildConstraintAtoms(scene, constraints));
+  EXPECT_TRUE(loose.certified);
+  // An obstacle sitting on the straight path's midpoint breaks it, and binds.
+  constraints.obstacles = {{path.t_initial_camera(0.5), 0.01}};
+  const PathCertificate blocked = CertifyPath(path, scene, BuildConstraintAtoms(scene, constraints));
+  EXPECT_FALSE(blocked.certified);
+  ASSERT_GE(blocked.binding, 0);
+  EXPECT_EQ(blocked.minima[blocked.binding].atom.kind, ConstraintKind::kObstacle);
+  EXPECT_NEAR(blocked.minima[blocked.binding].w, 0.5, 1e-9);
+  EXPECT_NEAR(blocked.minima[blocked.binding].value, 0.0, 1e-12);
+  EXPECT_EQ(blocked.SmallestOfKind(ConstraintKind::kObstacle)->value, blocked.minima[blocked.binding].value);
+}
+
+}  // namespace
+}  // namespace vsplan

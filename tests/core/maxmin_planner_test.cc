@@ -1,0 +1,182 @@
+// The max–min planner on synthetic scenes (ground truth known), its typed
+// outcomes and error codes, its determinism and its solver lock.
+
+#include "vsplan/core/maxmin_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "vsplan/core/constraint_atoms.h"
+#include "vsplan/core/plan_pipeline.h"
+#include "vsplan/core/planner.h"
+#include "vsplan/core/rotation.h"
+#include "vsplan/core/synthetic_scene.h"
+
+namespace vsplan {
+namespace {
+
+// Nine points on a slanted grid 1 m ahead, the desired camera 0.4 m to the
+// side and turned by 25 degrees: a look-at motion. Noise-free, exact camera.
+SyntheticScene LookAtScene() {
+  SyntheticScene scene;
+  scene.camera_true = CameraIntrinsics{600, 600, 320, 240, 0, 0, 640, 480, 0};
+  scene.camera_estimate = scene.camera_true;
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j) scene.points_initial_m.push_back({0.12 * i, 0.1 * j, 1.0 + 0.05 * i * j + 0.04 * j});
+  scene.R_initial_desired = ExpSO3(Eigen::Vector3d(0.0, -25.0 * M_PI / 180.0, 0.0));
+  scene.t_initial_desired_m = Eigen::Vector3d(0.4, 0.0, 0.1);
+  scene.camera_distance_m = scene.t_initial_desired_m.norm();
+  return scene;
+}
+
+PlanningRun RunPlanner(const SyntheticScene& scene, const PlanConstraints& constraints, const PlannerOptions& options) {
+  const Result<EstimationProblem> problem = RenderEstimationProblem(scene);
+  EXPECT_TRUE(problem.ok());
+  Result<PlanningRun> run = EstimateAndPlan(problem.value(), constraints, options);
+  EXPECT_TRUE(run.ok()) << (run.ok() ? "" : run.error().message);
+  return run.ok() ? std::move(run).value() : PlanningRun{};
+}
+
+Result<PlanningRun> TryRun(const SyntheticScene& scene, const PlanConstraints& constraints,
+                           const PlannerOptions& options) {
+  return EstimateAndPlan(RenderEstimationProblem(scene).value(), constraints, options);
+}
+
+PlanConstraints WithImageMargin(double margin_px) {
+  PlanConstraints constraints;
+  constraints.image_margin_px = margin_px;
+  return constraints;
+}
+
+TEST(MaxMinPlanner, GoesAroundAnObstacleOnTheStraightLine) {
+  const SyntheticScene scene = LookAtScene();
+  PlanConstraints constraints = WithImageMargin(5.0);
+  // A sphere of 6 cm radius centred on the straight path's midpoint.
+  constraints.obstacles = {Obstacle{0.5 * scene.t_initial_desired_m, 0.06}};
+  const PlanningRun run = RunPlanner(scene, constraints, PlannerOptions{});
+  const Plan& plan = run.plan;
+  ASSERT_EQ(plan.status, PlanStatus::kCertified) << plan.solver.status;
+  // Independent check: the true camera centre along the planned path, densely.
+  double clearance = 1e9;
+  for (int i = 0; i <= 10000; ++i)
+    clearance = std::min(clearance, (plan.path->t_initial_camera(i / 1e4) - 0.5 * scene.t_initial_desired_m).norm());
+  EXPECT_GE(clearance, 0.06);
+  EXPECT_NEAR(clearance, plan.certificate.SmallestOfKind(ConstraintKind::kObstacle)->value, 1e-6);
+  EXPECT_GT(plan.solver.iterations, 0);
+  EXPECT_GE(plan.solver.solves, 1);
+  // Every feature of the true scene stays in the image with the margin along
+  // the planned motion (the structure is exact here, so truth and estimate agree).
+  const UnifiedCamera camera(scene.camera_true);
+  for (int i = 0; i <= 1000; ++i) {
+    const double w = i / 1000.0;
+    for (const Eigen::Vector3d& h : scene.points_initial_m) {
+      const Eigen::Vector3d p = plan.path->R_initial_camera(w).transpose() * (h - plan.path->t_initial_camera(w));
+      const Eigen::Vector2d pixel = *camera.Project(p);
+      EXPECT_GE(pixel.x(), 5.0 - 1e-6);
+      EXPECT_LE(pixel.x(), 639.0 - 5.0 + 1e-6);
+    }
+  }
+}
+
+TEST(MaxMinPlanner, MaxMarginDoesAtLeastAsWellAsTheStraightLine) {
+  const SyntheticScene scene = LookAtScene();
+  const PlanningRun run = RunPlanner(scene, WithImageMargin(5.0), PlannerOptions{});
+  const std::vector<ConstraintAtom> atoms = BuildConstraintAtoms(run.scene, WithImageMargin(5.0));
+  const CameraPath line(run.scene.R_initial_desired, run.scene.t_initial_desired, 1, 1);
+  const double line_slack = CertifyPath(line, run.scene, atoms).smallest_slack();
+  EXPECT_GE(run.plan.certificate.smallest_slack(), line_slack - 1e-9);
+  EXPECT_EQ(run.plan.status, PlanStatus::kCertified);
+}
+
+TEST(MaxMinPlanner, FeasibleObjectiveReturnsACertifiedStraightLineWithoutSolving) {
+  PlannerOptions options;
+  options.objective = PlannerObjective::kFeasible;
+  const PlanningRun run = RunPlanner(LookAtScene(), WithImageMargin(5.0), options);
+  EXPECT_EQ(run.plan.status, PlanStatus::kCertified);
+  EXPECT_EQ(run.plan.solver.solves, 0);
+  // The straight line of Chesi (26) in degree 2: r(w) = r0 + (r1 - r0) w.
+  const Eigen::Vector4d mid = run.plan.path->EulerParameters(0.5);
+  const Eigen::Vector4d expected = 0.5 * (Eigen::Vector4d(0, 0, 0, 1) + EulerParametersOf(run.scene.R_initial_desired));
+  EXPECT_LT((mid - expected).norm(), 1e-12);
+}
+
+TEST(MaxMinPlanner, AnUnreachableMarginIsInfeasibleWithTheBindingConstraint) {
+  // A margin 10 px larger than the smallest distance of a measured pixel to
+  // the border cannot hold at that end, whatever the path.
+  const SyntheticScene scene = LookAtScene();
+  const EstimationProblem problem = RenderEstimationProblem(scene).value();
+  double closest_px = 1e9;
+  for (const auto* pixels : {&problem.pixels_initial, &problem.pixels_desired}) {
+    for (const Eigen::Vector2d& p : *pixels)
+      closest_px = std::min({closest_px, p.x(), p.y(), 639.0 - p.x(), 479.0 - p.y()});
+  }
+  const PlanningRun run = RunPlanner(scene, WithImageMargin(closest_px + 10.0), PlannerOptions{});
+  EXPECT_EQ(run.plan.status, PlanStatus::kInfeasible);
+  ASSERT_GE(run.plan.certificate.binding, 0);
+  const ConstraintMinimum& binding = run.plan.certificate.minima[run.plan.certificate.binding];
+  EXPECT_EQ(binding.atom.kind, ConstraintKind::kImage);
+  EXPECT_NEAR(binding.value, closest_px, 1e-9);
+  EXPECT_TRUE(binding.w == 0.0 || binding.w == 1.0);
+}
+
+TEST(MaxMinPlanner, ATinyTimeLimitGivesTimeLimitOrAResult) {
+  PlanConstraints constraints = WithImageMargin(5.0);
+  const SyntheticScene scene = LookAtScene();
+  constraints.obstacles = {Obstacle{0.5 * scene.t_initial_desired_m, 0.06}};
+  PlannerOptions options;
+  options.time_limit_ms = 1e-3;
+  const PlanningRun run = RunPlanner(scene, constraints, options);
+  EXPECT_EQ(run.plan.status, PlanStatus::kTimeLimit);  // the straight line hits the obstacle
+  EXPECT_EQ(run.plan.solver.solves, 0);
+  ASSERT_TRUE(run.plan.path.has_value());
+}
+
+TEST(MaxMinPlanner, ErrorPathsHaveTheirCodes) {
+  SyntheticScene scene = LookAtScene();
+  PlannerOptions bad_degree;
+  bad_degree.rotation_degree = 5;
+  EXPECT_EQ(TryRun(scene, {}, bad_degree).error().code, ErrorCode::kInvalidPlannerOptions);
+  bad_degree.rotation_degree = 0;
+  EXPECT_EQ(TryRun(scene, {}, bad_degree).error().code, ErrorCode::kInvalidPlannerOptions);
+  PlannerOptions bad_time;
+  bad_time.time_limit_ms = 0.0;
+  EXPECT_EQ(TryRun(scene, {}, bad_time).error().code, ErrorCode::kInvalidPlannerOptions);
+  EXPECT_EQ(TryRun(scene, WithImageMargin(-1.0), {}).error().code, ErrorCode::kInvalidConstraint);
+  // Obstacles, workspace and a minimum depth need metric translation.
+  scene.camera_distance_m.reset();
+  for (int which = 0; which < 3; ++which) {
+    PlanConstraints constraints;
+    if (which == 0) constraints.obstacles = {{Eigen::Vector3d(0.2, 0, 0), 0.05}};
+    if (which == 1) constraints.workspace = {{Eigen::Vector3d(0, 0, -1), -1.0}};
+    if (which == 2) constraints.min_depth_m = 0.1;
+    const Result<PlanningRun> run = TryRun(scene, constraints, {});
+    ASSERT_FALSE(run.ok());
+    EXPECT_EQ(run.error().code, ErrorCode::kScaleRequired);
+  }
+  // The exact unified-lens condition is too high a degree for sigma = tau = 4.
+  scene = LookAtScene();
+  scene.camera_true.xi = scene.camera_estimate.xi = 0.8;
+  PlannerOptions high;
+  high.rotation_degree = high.translation_degree = 4;
+  EXPECT_EQ(TryRun(scene, {}, high).error().code, ErrorCode::kInvalidPlannerOptions);
+}
+
+TEST(MaxMinPlanner, IsDeterministicAndSafeToCallFromSeveralThreads) {
+  const SyntheticScene scene = LookAtScene();
+  PlanConstraints constraints = WithImageMargin(5.0);
+  constraints.obstacles = {Obstacle{0.5 * scene.t_initial_desired_m, 0.06}};
+  const PlanningRun reference = RunPlanner(scene, constraints, PlannerOptions{});
+  std::vector<PlanningRun> runs(4);
+  std::vector<std::thread> threads;
+  for (PlanningRun& run : runs) threads.emplace_back([&] { run = RunPlanner(scene, constraints, PlannerOptions{}); });
+  for (std::thread& thread : threads) thread.join();
+  for (const PlanningRun& run : runs) {
+    ASSERT_TRUE(run.plan.path.has_value());
+    EXPECT_EQ(run.plan.path->FreeCoefficients(), reference.plan.path->FreeCoefficients());
+    EXPECT_EQ(run.plan.solver.iterations, reference.plan.solver.iterations);
+  }
+}
+
+}  // namespace
+}  // namespace vsplan
