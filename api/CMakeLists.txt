@@ -8,6 +8,9 @@ add_library(vsplan_api
   src/scenario_codec.cc
   src/request_codec.cc
   src/estimate_codec.cc
+  src/plan_conversion.cc
+  src/plan_codec.cc
+  src/plan_plot.cc
 )
 add_library(vsplan::api ALIAS vsplan_api)
 target_include_directories(vsplan_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -35,7 +35,13 @@ std::optional<PlanRequest> ReadPlanRequest(const Field& body) {
   PlanRequest request;
   EstimationProblem& problem = request.problem;
   problem.camera = ReadCamera(object.Required("camera")).value_or(CameraIntrinsics{});
-  const auto correspondences = ReadArrayOf(object.Required("correspondences"), ReadCorrespondence);
+  const Field correspondences_field = object.Required("correspondences");
+  const auto correspondences = ReadArrayOf(correspondences_field, ReadCorrespondence);
+  if (correspondences && correspondences->size() > kMaxCorrespondences) {
+    correspondences_field.Report(error_codes::kOutOfRange, "must have at most " + std::to_string(kMaxCorrespondences) +
+                                                               " correspondences, got " +
+                                                               std::to_string(correspondences->size()));
+  }
   for (const Correspondence& correspondence : correspondences.value_or(std::vector<Correspondence>{})) {
     problem.pixels_initial.push_back(correspondence.pixel_initial);
     problem.pixels_desired.push_back(correspondence.pixel_desired);

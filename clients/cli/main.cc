@@ -2,9 +2,15 @@
 // files, calls the codecs and core, and prints JSON (indent 2).
 //
 // Exit codes: 0 ok, 1 I/O error, 2 usage error, 3 invalid input (the error
-// body of json_error.h on stderr), 4 a core failure (estimation, or a scenario
-// whose truth cannot be rendered: {"code", "message"} on stderr).
+// body of json_error.h on stderr, or a planning request core refuses:
+// scale_required, invalid_constraint, invalid_planner_options,
+// method_unsupported), 4 a core failure (estimation, or a scenario whose
+// truth cannot be rendered: {"code", "message"} on stderr), 5 planned but not
+// certified (the plan, with its status and binding constraint, is written;
+// with --server the server's 422 problem, which carries the margins), 6 the
+// server could not be reached or failed (5xx).
 
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -13,15 +19,28 @@
 #include <string>
 #include <string_view>
 
+#include "remote_plan.h"
+#include "show_command.h"
 #include "vsplan/api/estimate_codec.h"
 #include "vsplan/api/json_error.h"
+#include "vsplan/api/plan_codec.h"
+#include "vsplan/api/plan_conversion.h"
 #include "vsplan/api/request_codec.h"
 #include "vsplan/api/scenario_codec.h"
+#include "vsplan/core/plan_pipeline.h"
 #include "vsplan/core/pose_estimation.h"
 
 namespace {
 
-enum ExitCode : int { kOk = 0, kIoError = 1, kUsageError = 2, kInvalidInput = 3, kCoreFailure = 4 };
+enum ExitCode : int {
+  kOk = 0,
+  kIoError = 1,
+  kUsageError = 2,
+  kInvalidInput = 3,
+  kCoreFailure = 4,
+  kNotCertified = 5,
+  kServerUnreachable = 6
+};
 
 constexpr std::string_view kUsage =
     "usage: vsplan <command> [arguments]\n"
@@ -31,9 +50,17 @@ constexpr std::string_view kUsage =
     "                          (noisy pixels from camera_true, intrinsics from camera_estimate)\n"
     "  estimate REQUEST.json   print the relative pose estimated from a request body;\n"
     "                          \"-\" reads the request from standard input\n"
+    "  plan REQUEST.json [--out PLAN.json] [--samples N] [--server URL]\n"
+    "                          estimate, plan and certify in-process (or on the vsplan-server at\n"
+    "                          URL); print (or write) the plan with N pose and image samples\n"
+    "                          (default 101; the server always sends 101)\n"
+    "  show PLAN.json --svg FILE [--view image|path|both]\n"
+    "                          draw a plan (image trajectories, 3D camera path) as SVG;\n"
+    "                          \"-\" reads standard input / writes standard output\n"
     "  --help, -h              print this help\n"
     "\n"
-    "exit codes: 0 ok, 1 I/O error, 2 usage error, 3 invalid input, 4 estimation failed\n";
+    "exit codes: 0 ok (plan certified), 1 I/O error, 2 usage error, 3 invalid input,\n"
+    "            4 estimation failed, 5 planned but not certified, 6 server unreachable or failed\n";
 
 void PrintJson(std::ostream& out, const nlohmann::json& value) {
   // Invalid UTF-8 (only possible inside echoed error text) is replaced, not thrown.
@@ -90,6 +117,109 @@ int FailUsage(std::string_view problem) {
   return kUsageError;
 }
 
+// Errors that say the request cannot be planned as asked (exit 3) rather
+// than that estimation failed on the data (exit 4).
+bool IsRequestError(vsplan::ErrorCode code) {
+  return code == vsplan::ErrorCode::kScaleRequired || code == vsplan::ErrorCode::kInvalidConstraint ||
+         code == vsplan::ErrorCode::kInvalidPlannerOptions || code == vsplan::ErrorCode::kMethodUnsupported;
+}
+
+struct PlanArguments {
+  std::string request_path;
+  std::optional<std::string> out_path;
+  std::optional<std::string> server_url;
+  int samples = vsplan::api::kDefaultPlanSamples;
+};
+
+// Parses "REQUEST [--out FILE] [--samples N]"; nullopt (after printing why) on misuse.
+std::optional<PlanArguments> ParsePlanArguments(int argc, char** argv) {
+  PlanArguments arguments;
+  bool have_request = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string argument = argv[i];
+    if ((argument == "--out" || argument == "--samples" || argument == "--server") && i + 1 < argc) {
+      const std::string value = argv[++i];
+      if (argument == "--out") {
+        arguments.out_path = value;
+        continue;
+      }
+      if (argument == "--server") {
+        arguments.server_url = value;
+        continue;
+      }
+      char* end = nullptr;
+      const long samples = std::strtol(value.c_str(), &end, 10);
+      if (end == value.c_str() || *end != '\0' || samples < 2 || samples > vsplan::api::kMaxPlanSamples) {
+        FailUsage("--samples takes an integer in 2.." + std::to_string(vsplan::api::kMaxPlanSamples));
+        return std::nullopt;
+      }
+      arguments.samples = static_cast<int>(samples);
+    } else if (!have_request && (argument.empty() || argument[0] != '-' || argument == "-")) {
+      arguments.request_path = argument;
+      have_request = true;
+    } else {
+      FailUsage("unexpected argument " + argument);
+      return std::nullopt;
+    }
+  }
+  if (!have_request) {
+    FailUsage("plan takes a request file");
+    return std::nullopt;
+  }
+  return arguments;
+}
+
+int WriteOutput(const std::optional<std::string>& out_path, const nlohmann::json& body) {
+  if (!out_path) {
+    PrintJson(std::cout, body);
+    return kOk;
+  }
+  std::ofstream file(*out_path, std::ios::binary);
+  PrintJson(file, body);
+  file.close();
+  if (!file) return Fail(kIoError, {{"code", "io_error"}, {"message", "cannot write " + *out_path}});
+  return kOk;
+}
+
+// The server's problem codes that mean the plan was computed but not certified.
+bool IsNotCertifiedCode(const std::string& code) {
+  return code == "infeasible" || code == "time_limit" || code == "solver_failed";
+}
+
+int RunRemotePlan(const PlanArguments& arguments, const std::string& request_text) {
+  std::string error;
+  const std::optional<vsplan::cli::RemoteAnswer> answer =
+      vsplan::cli::PostPlan(*arguments.server_url, request_text, &error);
+  if (!answer) return Fail(kServerUnreachable, {{"code", "server_unreachable"}, {"message", error}});
+  const nlohmann::json body = nlohmann::json::parse(answer->body, nullptr, false);
+  if (answer->status == 201 && body.is_object()) return WriteOutput(arguments.out_path, body);
+  const std::string code = body.is_object() ? body.value("code", "") : "";
+  if (answer->status >= 500 || !body.is_object())
+    return Fail(kServerUnreachable, body.is_object() ? body : nlohmann::json{{"code", "server_error"}});
+  if (answer->status == 422 && IsNotCertifiedCode(code)) return Fail(kNotCertified, body);
+  const bool request_error = answer->status == 400 || answer->status == 413 || answer->status == 415 ||
+                             code == "scale_required" || code == "method_unsupported";
+  return Fail(request_error ? kInvalidInput : kCoreFailure, body);
+}
+
+int RunPlan(const PlanArguments& arguments) {
+  const std::optional<std::string> text = ReadInput(arguments.request_path);
+  if (!text) return FailToRead(arguments.request_path);
+  if (arguments.server_url) return RunRemotePlan(arguments, *text);
+  const vsplan::api::ApiResult<vsplan::api::PlanRequest> request = vsplan::api::ParsePlanRequest(*text);
+  if (!request.ok()) return Fail(kInvalidInput, vsplan::api::EncodeApiErrors(request.errors()));
+  const vsplan::Result<vsplan::PlanningRun> run =
+      vsplan::EstimateAndPlan(request.value().problem, vsplan::api::ToPlanConstraints(request.value().constraints),
+                              vsplan::api::ToPlannerOptions(request.value().planner));
+  if (!run.ok()) {
+    return Fail(IsRequestError(run.error().code) ? kInvalidInput : kCoreFailure,
+                vsplan::api::EncodeCoreError(run.error()));
+  }
+  const int written = WriteOutput(arguments.out_path, vsplan::api::EncodePlan(run.value(), arguments.samples));
+  if (written != kOk) return written;
+  return run.value().plan.status == vsplan::PlanStatus::kCertified ? kOk : kNotCertified;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -98,6 +228,11 @@ int main(int argc, char** argv) {
   if (command == "--help" || command == "-h") {
     std::cout << kUsage;
     return kOk;
+  }
+  if (command == "show") return RunShow(argc, argv);
+  if (command == "plan") {
+    const std::optional<PlanArguments> arguments = ParsePlanArguments(argc, argv);
+    return arguments ? RunPlan(*arguments) : kUsageError;
   }
   if (command != "synth" && command != "estimate") return FailUsage("unknown command " + command);
   if (argc != 3) return FailUsage(command + " takes exactly one file argument");

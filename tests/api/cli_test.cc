@@ -200,5 +200,53 @@ TEST_F(CliTest, EstimateIsCoresEstimateAndAccurateOnWellConditionedScenes) {
   }
 }
 
+// `vsplan plan` on every public scenario with its own planner: the plan is
+// written, its status matches the exit code, and its image trajectories start
+// and end exactly on the measured pixels of the request (Chesi (28)).
+TEST_F(CliTest, PlanWritesAPlanForEveryScenarioEndingOnTheMeasuredPixels) {
+  for (const fs::path& path : test_support::AllScenarioPaths()) {
+    SCOPED_TRACE(path.stem().string());
+    const std::string request_text = Synth(path);
+    ASSERT_FALSE(request_text.empty());
+    const fs::path out = directory_ / "plan.json";
+    const CliRun run =
+        Run("plan " + Quote(Write("request.json", request_text)) + " --out " + Quote(out) + " --samples 21");
+    ASSERT_TRUE(run.exit_code == 0 || run.exit_code == 5) << run.err;
+    const json plan = json::parse(ReadTextFile(out));
+    EXPECT_EQ(run.exit_code == 0, plan["certified"].get<bool>());
+    EXPECT_EQ(plan["status"] == "certified", plan["certified"].get<bool>());
+    EXPECT_EQ(plan["trajectory"]["samples"].size(), 21u);
+    const json request = json::parse(request_text);
+    for (const json& trajectory : plan["image_trajectories"]) {
+      const int point = trajectory["point"];
+      const json& pixels = trajectory["pixels"];
+      ASSERT_EQ(pixels.size(), 21u);
+      const json& correspondence = request["correspondences"][point];
+      for (int k = 0; k < 2; ++k) {
+        EXPECT_NEAR(pixels.front()[k].get<double>(), correspondence["initial"][k].get<double>(), 1e-9);
+        EXPECT_NEAR(pixels.back()[k].get<double>(), correspondence["desired"][k].get<double>(), 1e-9);
+      }
+    }
+    for (const char* key : {"estimate", "margins", "certificate", "solver", "timings_ms", "virtual_trajectories"})
+      EXPECT_TRUE(plan.contains(key)) << key;
+  }
+}
+
+TEST_F(CliTest, PlanErrorsHaveTheirExitCodes) {
+  json request = json::parse(Synth(ScenarioPath("pinhole-dice-obstacle")));
+  request.erase("scale");  // obstacles without metric translation
+  CliRun run = Run("plan " + Quote(Write("request.json", request.dump())));
+  EXPECT_EQ(run.exit_code, 3);
+  EXPECT_EQ(json::parse(run.err)["code"], "scale_required");
+  request = json::parse(Synth(ScenarioPath("pinhole-dice-obstacle")));
+  request["planner"]["rotation_degree"] = 7;
+  run = Run("plan " + Quote(Write("request.json", request.dump())));
+  EXPECT_EQ(run.exit_code, 3);
+  EXPECT_EQ(json::parse(run.err)["field"], "/planner/rotation_degree");
+  for (const char* arguments : {"plan", "plan a.json --samples 1", "plan a.json --samples x", "plan a.json b.json"}) {
+    EXPECT_EQ(Run(arguments).exit_code, 2) << arguments;
+  }
+}
+
 }  // namespace
 }  // namespace vsplan::api

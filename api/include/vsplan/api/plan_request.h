@@ -1,15 +1,16 @@
 #pragma once
 // The body of a planning request as plain structs: what the user observed (an
 // EstimationProblem) plus what the plan must respect and how to plan it.
-// Constraint and planner options are kept here, as the wire gives them, until
-// core has types for them; every field is optional (absent = the planner's
-// default). Frame: the initial camera frame (x right, y down, z forward), as
+// Constraint and planner options are kept here as the wire gives them, every
+// field optional (absent = the planner's default); plan_conversion.h turns
+// them into core's PlanConstraints and PlannerOptions. Frame: the initial camera frame (x right, y down, z forward), as
 // everywhere in a plan.
 
 #include <Eigen/Core>
 #include <optional>
 #include <vector>
 
+#include "vsplan/core/plan.h"
 #include "vsplan/core/pose_estimation.h"
 
 namespace vsplan::api {
@@ -20,7 +21,7 @@ struct ObstacleSpec {
   double safe_distance_m = 0.0;                        // metres, > 0
 };
 
-// A half-space the camera centre must stay in: normal . c <= offset_m.
+// A half-space the camera centre must stay in: normal . t >= offset_m (Chesi (31)).
 struct WorkspaceHalfSpaceSpec {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // initial camera frame, nonzero (any length)
   double offset_m = 0.0;                              // metres
@@ -35,8 +36,9 @@ struct PlanConstraintsSpec {
   std::optional<double> max_angular_speed_radps;  // radians per second, > 0
 };
 
-enum class PlannerMethod { kMaxMin, kSos, kPbvs };      // wire: "maxmin", "sos", "pbvs"
-enum class PlannerObjective { kFeasible, kMaxMargin };  // wire: "feasible", "max_margin"
+// Core's enums, in wire order: "maxmin", "sos", "pbvs"; "feasible", "max_margin".
+using PlannerMethod = vsplan::PlannerMethod;
+using PlannerObjective = vsplan::PlannerObjective;
 
 struct PlannerSpec {
   std::optional<PlannerMethod> method;

@@ -21,6 +21,7 @@
 // at every level. After the field checks the decoder runs core
 // ValidateEstimationProblem and reports its error with ErrorCodeName(code).
 
+#include <cstddef>
 #include <nlohmann/json_fwd.hpp>
 #include <string_view>
 
@@ -30,6 +31,11 @@
 namespace vsplan::api {
 
 // Parses and decodes a request body; invalid_json when `text` is not JSON.
+// More correspondences than this are refused (out_of_range on
+// /correspondences): the planner's cost grows with them and no target needs
+// as many.
+inline constexpr std::size_t kMaxCorrespondences = 10000;
+
 ApiResult<PlanRequest> ParsePlanRequest(std::string_view text);
 
 // Decodes an already parsed request body.

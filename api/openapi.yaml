@@ -1,0 +1,1426 @@
+openapi: 3.1.0
+jsonSchemaDialect: https://json-schema.org/draft/2020-12/schema
+info:
+  title: vsplan planning service
+  version: 1.0.0
+  summary: Certified camera paths for visual servoing, planned from two views.
+  description: |
+    `vsplan-server` estimates the relative pose and the 3D structure of a
+    target seen from an initial and a desired camera pose, plans a camera path
+    between the two that keeps every constraint (image margin, depth, dead
+    zone, obstacles, workspace) for every instant of the path, and certifies
+    it with the exact minimum of every constraint over the continuous path.
+
+    This document is the source of truth of the wire contract; the server
+    serves it at `GET /openapi.yaml` and the contract tests
+    (`tests/contract/contract_test.py`) check every response of the real server
+    against it.
+
+    ## Conventions
+
+    * **Frames.** `T_a_b` is the pose of frame b in frame a: it maps points of
+      b into a, `p_a = R_a_b p_b + t_a_b`. The reference frame of a plan is the
+      **initial camera frame**: obstacles, workspace half-spaces and the
+      returned trajectory are expressed there unless a field says otherwise.
+      Camera axes: x right, y down, z forward (along the optical axis).
+      `R_initial_desired`, `t_initial_desired` give the desired camera in the
+      initial camera frame (Shen–Chesi's {R, t}).
+    * **Pixels.** (u, v) with u to the right and v down; pixel (0, 0) is the
+      centre of the top-left pixel, so a pixel lies in
+      [-0.5, width - 0.5] x [-0.5, height - 0.5].
+    * **Units.** Metres, radians, pixels, seconds; every field name that
+      carries a unit ends with it (`_m`, `_px`, `_s`, `_ms`, `_mps`,
+      `_radps`). Lengths of a plan whose `metric` is false are in units of
+      |t_initial_desired| instead of metres.
+    * **Path parameter.** `w` in [0, 1] (Chesi's a): w = 0 is the initial
+      camera, w = 1 the desired camera.
+    * **Numbers** are JSON numbers written with full double precision; NaN
+      and infinities are never written and are rejected on input.
+    * **Strictness.** Every object of a request or a response has exactly the
+      members listed here (`additionalProperties: false`): an unknown request
+      field is a 400 `unknown_field`, and a response member that this document
+      lacks is a contract violation.
+
+    ## Errors
+
+    Every error is an RFC 9457 problem, `application/problem+json`:
+    `{"type": "https://vsplan.dev/problems/<code>", "title", "status",
+    "detail", "code", "field"?, ...}`. `code` is stable and machine-readable
+    (see the `ErrorCode` schema for every code and its HTTP status); `type`
+    is the code's URI; `status` repeats the HTTP status code; `field`, when
+    present, is the JSON Pointer (RFC 6901) of the offending request member
+    (`""` is the whole document) or, for a query parameter, `/` followed by the
+    parameter's name. A 400 on `POST /v1/plans` lists every violation found in
+    `errors`, the top-level `code` and `field` repeating the first one.
+
+    ## Routes outside the paths below
+
+    * A request that is not valid HTTP/1.1 (e.g. a malformed request line):
+      **400** `bad_request` (`#/components/responses/BadRequest`).
+    * A path that matches no route: **404** `not_found`
+      (`#/components/responses/NotFound`).
+    * A known path with a method it does not have: **405**
+      `method_not_allowed` with an `Allow` header listing the path's methods
+      (`#/components/responses/MethodNotAllowed`).
+    * A request target (path and query) longer than 8192 bytes: **414**
+      `uri_too_long` (`#/components/responses/UriTooLong`).
+
+    These four are listed under `x-vsplan-unmatched-route-responses`.
+
+    ## Limits and service behaviour
+
+    * Request bodies above `--max-body-bytes` (default 1 MiB = 1048576 bytes)
+      get 413 `payload_too_large`; a request body whose `Content-Type` is not
+      `application/json` (parameters such as `charset=utf-8` are allowed) gets
+      415 `unsupported_media_type`.
+    * Plans are computed in single-threaded planning worker processes
+      (`--workers`, default: the number of cores). A request that exceeds
+      `--request-timeout-ms` (default 10000) gets 503 `deadline_exceeded`
+      and its worker is replaced; with no worker running, a plan request
+      gets 503 `not_ready` (and `GET /readyz` is 503); a worker process that
+      dies while planning a request gets that request a 500 `solver_crashed`
+      (the worker is restarted and the crash counted in the metrics).
+    * Plans are stored in memory, at most `--plan-store-size` of them (default
+      1000), the least recently used dropped first: a `GET` of a dropped plan
+      is a 404 `plan_not_found`.
+    * Planning is deterministic: the same request gives the same plan (only
+      `id` and `timings_ms` differ).
+servers:
+  - url: http://127.0.0.1:8080
+    description: A local vsplan-server with its default flags.
+tags:
+  - name: plans
+    description: Plan, fetch and draw certified camera paths.
+  - name: operations
+    description: Health, readiness, metrics and this document.
+x-vsplan-unmatched-route-responses:
+  '400':
+    $ref: '#/components/responses/BadRequest'
+  '404':
+    $ref: '#/components/responses/NotFound'
+  '405':
+    $ref: '#/components/responses/MethodNotAllowed'
+  '414':
+    $ref: '#/components/responses/UriTooLong'
+
+paths:
+  /v1/plans:
+    post:
+      tags: [plans]
+      operationId: createPlan
+      summary: Estimate, plan and certify a camera path.
+      description: |
+        Decodes and validates the request (400 on any violation, all of them
+        listed), estimates the relative pose and structure from the
+        correspondences, plans a path with the chosen method and certifies it.
+        A certified plan is stored and returned (201) with its `id`; a request
+        that is valid but cannot be planned — estimation fails, a metric
+        constraint without scale, a method that cannot plan the scene, or a
+        plan that was computed but not certified — is a 422 problem, which for
+        a computed plan carries its margins and binding constraint.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/PlanRequest'
+            examples:
+              pinhole-dice-obstacle:
+                summary: The request `vsplan synth tests/data/scenarios/pinhole-dice-obstacle.json` renders
+                value:
+                  camera: {cx: 338.0, cy: 250.0, fx: 430.0, fy: 275.0, height: 480, model: pinhole, width: 640}
+                  constraints:
+                    image_margin_px: 5.0
+                    obstacles:
+                      - center_m: [0.21, -0.025, 0.09]
+                        safe_distance_m: 0.08
+                  correspondences:
+                    - {desired: [160.0500850487074, 224.12484369727267], initial: [217.5132444070271, 218.72866989412506]}
+                    - {desired: [177.2653005981768, 244.32081060197805], initial: [246.39014503956957, 239.56796986443933]}
+                    - {desired: [232.9763532477612, 249.2361841452058], initial: [306.5008494596581, 245.82860006268402]}
+                    - {desired: [247.5677289488601, 260.10225577363383], initial: [320.7697900057513, 254.7886969051201]}
+                    - {desired: [263.45873778473464, 271.8529521926463], initial: [332.86408423895506, 263.59688390353824]}
+                    - {desired: [245.24376033025638, 220.29658752018452], initial: [400.40883231255646, 210.5661934680453]}
+                    - {desired: [244.6506196651541, 245.74449490484062], initial: [400.4816594421218, 233.9278283287477]}
+                    - {desired: [278.1737302979503, 220.46765390312106], initial: [430.06681275057815, 210.51371403518766]}
+                    - {desired: [277.7053863370104, 247.32439163716234], initial: [431.66925903424715, 234.88874011448232]}
+                  planner: {method: maxmin, rotation_degree: 2, translation_degree: 2}
+                  scale: {distance_m: 0.4596737973824481}
+      responses:
+        '201':
+          description: The certified plan, stored under `id`.
+          headers:
+            Location:
+              description: The plan's URL path, `/v1/plans/{id}`.
+              required: true
+              schema:
+                type: string
+                pattern: '^/v1/plans/[A-Za-z0-9_-]{1,64}$'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Plan'
+              examples:
+                pinhole-dice-obstacle:
+                  $ref: '#/components/examples/DicePlan'
+        '400':
+          description: The request is not valid (every violation is listed in `errors`).
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/RequestProblem'
+              examples:
+                unknown-field:
+                  summary: A member the request format does not have
+                  value:
+                    type: https://vsplan.dev/problems/unknown_field
+                    title: Unknown field
+                    status: 400
+                    detail: /camera/focal is not a field of this object
+                    code: unknown_field
+                    field: /camera/focal
+                    errors:
+                      - {code: unknown_field, field: /camera/focal, message: /camera/focal is not a field of this object}
+                empty-correspondences:
+                  summary: An empty correspondence list
+                  value:
+                    type: https://vsplan.dev/problems/too_few_correspondences
+                    title: Too few correspondences
+                    status: 400
+                    detail: '/correspondences: 0 correspondences given; at least 4 are needed (4 for a planar target or a known target model, 8 for a general scene)'
+                    code: too_few_correspondences
+                    field: /correspondences
+                    errors:
+                      - code: too_few_correspondences
+                        field: /correspondences
+                        message: '/correspondences: 0 correspondences given; at least 4 are needed (4 for a planar target or a known target model, 8 for a general scene)'
+        '413':
+          description: The body is larger than `--max-body-bytes` (default 1 MiB).
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/PayloadTooLargeProblem'
+        '415':
+          description: The `Content-Type` of the body is not `application/json`.
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/UnsupportedMediaTypeProblem'
+        '422':
+          description: |
+            The request is valid but cannot be planned: estimation failed on the
+            data, a constraint needs a metric scale the request does not give,
+            the method cannot plan this scene, or a plan was computed but not
+            certified (then `margins`, `binding` and `plan_status` are given).
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/UnplannableProblem'
+              examples:
+                scale-required:
+                  summary: The dice request without its `scale`
+                  value:
+                    type: https://vsplan.dev/problems/scale_required
+                    title: Scale required
+                    status: 422
+                    detail: 'obstacles needs metric translation: give target_model or scale.distance_m (the essential matrix fixes the translation only up to scale)'
+                    code: scale_required
+                infeasible:
+                  summary: The dice request with `constraints.image_margin_px` 200
+                  value:
+                    type: https://vsplan.dev/problems/infeasible
+                    title: Plan not certified
+                    status: 422
+                    detail: the best path found breaks image_px of point 0 (left side) at w = 1
+                    code: infeasible
+                    plan_status: infeasible
+                    method: maxmin
+                    margins:
+                      depth_m: {index: 7, required: 0.0, slack: 0.7749524421671622, value: 0.49009109088970454, w: 1.0}
+                      image_px: {index: 0, required: 200.0, side: left, slack: -0.1664579789637185, value: 160.05008504870756, w: 1.0}
+                      obstacle_m: {index: 0, required: 0.08, slack: -0.16518513633425982, value: 0.06678518909325921, w: 0.49933053367197716}
+                    binding: {index: 0, kind: image_px, required: 200.0, side: left, slack: -0.1664579789637185, value: 160.05008504870756, w: 1.0}
+        '500':
+          description: A planning worker process died while planning this request (the server lives on).
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/ServerErrorProblem'
+        '503':
+          description: The request exceeded `--request-timeout-ms` (its worker was freed), or no planning worker is running.
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/ServiceUnavailableProblem'
+
+  /v1/plans/{id}:
+    parameters:
+      - $ref: '#/components/parameters/PlanId'
+    get:
+      tags: [plans]
+      operationId: getPlan
+      summary: A stored plan.
+      description: The body of the 201 that created it, unchanged.
+      responses:
+        '200':
+          description: The stored plan.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Plan'
+              examples:
+                pinhole-dice-obstacle:
+                  $ref: '#/components/examples/DicePlan'
+        '404':
+          $ref: '#/components/responses/PlanNotFound'
+
+  /v1/plans/{id}/plot.svg:
+    parameters:
+      - $ref: '#/components/parameters/PlanId'
+    get:
+      tags: [plans]
+      operationId: plotPlan
+      summary: A picture of a stored plan.
+      description: |
+        An SVG document a person can read at a glance. The image view draws
+        the image rectangle with the margin band and the dead zone, and every
+        feature's planned pixel trajectory as exactly one
+        `<path class="feature-trajectory">` per entry of the plan's
+        `image_trajectories`, with its initial (o) and desired (x) pixels. The
+        path view draws the 3D camera path in the initial camera frame with
+        camera frusta at a few w, the target points and the obstacle spheres
+        (it has no `feature-trajectory` path).
+      parameters:
+        - name: view
+          in: query
+          required: false
+          description: Which panels to draw; both side by side when absent.
+          schema:
+            type: string
+            enum: [image, path, both]
+            default: both
+      responses:
+        '200':
+          description: The plot.
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+                description: An SVG 1.1 document (root element `svg` in the `http://www.w3.org/2000/svg` namespace).
+        '400':
+          description: A query parameter has a value it cannot take (`field` is `/` + the parameter's name).
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/ParameterProblem'
+              examples:
+                bad-view:
+                  value:
+                    type: https://vsplan.dev/problems/invalid_parameter
+                    title: Invalid parameter
+                    status: 400
+                    detail: 'view must be one of image, path, both; got "side"'
+                    code: invalid_parameter
+                    field: /view
+        '404':
+          $ref: '#/components/responses/PlanNotFound'
+
+  /healthz:
+    get:
+      tags: [operations]
+      operationId: getHealth
+      summary: The process is alive.
+      responses:
+        '200':
+          description: Alive.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Health'
+
+  /readyz:
+    get:
+      tags: [operations]
+      operationId: getReadiness
+      summary: The server can plan now.
+      description: Ready when at least one planning worker process is running.
+      responses:
+        '200':
+          description: Ready.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Ready'
+              example: {status: ready, workers: 2, idle_workers: 2}
+        '503':
+          description: Not ready (no planning worker is running, e.g. `--workers 0`, or all are restarting).
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/NotReady'
+              example: {status: not_ready, workers: 0, idle_workers: 0}
+
+  /metrics:
+    get:
+      tags: [operations]
+      operationId: getMetrics
+      summary: Prometheus metrics.
+      description: |
+        The Prometheus text exposition format, version 0.0.4
+        (`Content-Type: text/plain; version=0.0.4`). Families:
+
+        | name | type | labels | what |
+        | --- | --- | --- | --- |
+        | `vsplan_http_requests_total` | counter | `route`, `method`, `status` | requests answered; `route` is the path template (`/v1/plans/{id}`) or `other` |
+        | `vsplan_http_request_duration_seconds` | histogram | `route` | time from the request's arrival to its response, seconds |
+        | `vsplan_plans_total` | counter | `status`, `method` | plans computed, by plan status and planner method |
+        | `vsplan_planning_duration_seconds` | histogram | `method` | planner time (solver and certification) of one plan, seconds |
+        | `vsplan_plan_store_size` | gauge | | plans stored now |
+        | `vsplan_plan_store_capacity` | gauge | | `--plan-store-size` |
+        | `vsplan_workers` | gauge | | planning worker processes alive |
+        | `vsplan_idle_workers` | gauge | | of those, the ones waiting for a request |
+        | `vsplan_worker_crashes_total` | counter | | planning workers that died on a request (answered 500 `solver_crashed`) |
+        | `vsplan_worker_restarts_total` | counter | | planning workers replaced (crashed, or killed at a deadline) |
+      responses:
+        '200':
+          description: The metrics.
+          content:
+            text/plain:
+              schema:
+                type: string
+
+  /openapi.yaml:
+    get:
+      tags: [operations]
+      operationId: getOpenApi
+      summary: This document.
+      responses:
+        '200':
+          description: This OpenAPI document, as in the source tree (`api/openapi.yaml`).
+          content:
+            application/yaml:
+              schema:
+                type: string
+
+components:
+  parameters:
+    PlanId:
+      name: id
+      in: path
+      required: true
+      description: The `id` of a plan returned by `POST /v1/plans`.
+      schema:
+        type: string
+
+  responses:
+    PlanNotFound:
+      description: No plan has this id (never created, or dropped from the store).
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/PlanNotFoundProblem'
+          example:
+            type: https://vsplan.dev/problems/plan_not_found
+            title: Plan not found
+            status: 404
+            detail: no plan with id "0123456789abcdef" is stored (it never existed or was dropped from the store)
+            code: plan_not_found
+    BadRequest:
+      description: The request is not valid HTTP/1.1.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/BadRequestProblem'
+    UriTooLong:
+      description: The request target is longer than 8192 bytes.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/UriTooLongProblem'
+    NotFound:
+      description: No route has this path.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/NotFoundProblem'
+    MethodNotAllowed:
+      description: The path exists but not with this method.
+      headers:
+        Allow:
+          description: The methods of this path, comma-separated (RFC 9110 §10.2.1).
+          required: true
+          schema:
+            type: string
+            pattern: '^[A-Z]+(, ?[A-Z]+)*$'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/MethodNotAllowedProblem'
+
+  examples:
+    DicePlan:
+      summary: The plan of the dice request, with `--samples 3` to keep it short (the server returns 101 samples)
+      value:
+        id: 3f9c2a7e5b1d4c08
+        camera: {cx: 338.0, cy: 250.0, fx: 430.0, fy: 275.0, height: 480, model: pinhole, width: 640}
+        certificate:
+          atoms: 46
+          binding: {index: 0, kind: obstacle_m, required: 0.08, slack: 0.6460413507766047, value: 0.13168330806212838, w: 0.49480330222610913}
+          certified: true
+          method: exact_minimum_bernstein
+        certified: true
+        constraints:
+          image_margin_px: 5.0
+          obstacles:
+          - center_m: [0.21, -0.025, 0.09]
+            safe_distance_m: 0.08
+          workspace: []
+        estimate:
+          R_initial_desired:
+          - [0.8668384549212229, 0.06558818478177615, -0.494256292915751]
+          - [-0.045958805769489464, 0.9976004986737776, 0.051778694634690675]
+          - [0.4964663948768654, -0.0221683346885102, 0.8677728295441779]
+          ambiguous: false
+          has_depth: true
+          inliers: [true, true, true, true, true, true, true, true, true]
+          linear_reprojection_rms_px: {desired: 0.5556265167915695, initial: 0.543397338480632}
+          method: essential
+          num_inliers: 9
+          points_initial:
+          - [-0.1771995236997863, -0.07178473049540644, 0.6324144092238227]
+          - [-0.13480560199080163, -0.023294961584819387, 0.6328998520164505]
+          - [-0.049056624014363524, -0.012574926154004863, 0.6680474158583858]
+          - [-0.027217747609502102, 0.011043293880639491, 0.6781954000153338]
+          - [-0.008164857925891828, 0.03653429554128532, 0.6948348213560288]
+          - [0.07973690047901012, -0.07865140252562342, 0.5493635131034602]
+          - [0.07998421750941831, -0.032136742606417905, 0.5504421972828097]
+          - [0.11983228962260348, -0.07984722100049021, 0.5596009334422902]
+          - [0.1218054676249798, -0.031237966767615595, 0.5592754905371972]
+          refinement_iterations: 40
+          reprojection_rms_px: {desired: 0.47866866576139583, initial: 0.48212401298276586}
+          scale: metric
+          t_initial_desired: [0.4246590487158298, -0.05546750825114146, 0.16699714929356121]
+        image_trajectories:
+        - pixels:
+          - [217.5132444070271, 218.72866989412506]
+          - [197.2377337509215, 241.26987017555476]
+          - [160.05008504870756, 224.1248436972727]
+          point: 0
+        - pixels:
+          - [246.39014503956957, 239.56796986443933]
+          - [218.69140406247953, 259.7497351635162]
+          - [177.26530059817696, 244.32081060197808]
+          point: 1
+        - pixels:
+          - [306.5008494596581, 245.82860006268402]
+          - [273.2335436196578, 264.29531339253]
+          - [232.97635324776132, 249.23618414520584]
+          point: 2
+        - pixels:
+          - [320.7697900057513, 254.7886969051201]
+          - [286.79978075463305, 273.01447353628953]
+          - [247.56772894886024, 260.1022557736339]
+          point: 3
+        - pixels:
+          - [332.86408423895506, 263.59688390353824]
+          - [299.91520930581123, 281.9251716940534]
+          - [263.4587377847348, 271.8529521926463]
+          point: 4
+        - pixels:
+          - [400.40883231255646, 210.5661934680453]
+          - [325.7120418040217, 240.2707282479816]
+          - [245.24376033025655, 220.29658752018454]
+          point: 5
+        - pixels:
+          - [400.4816594421218, 233.9278283287477]
+          - [325.2455025015382, 261.5400569713894]
+          - [244.65061966515427, 245.74449490484065]
+          point: 6
+        - pixels:
+          - [430.06681275057815, 210.51371403518766]
+          - [355.39727191560223, 240.20814424752908]
+          - [278.17373029795044, 220.46765390312106]
+          point: 7
+        - pixels:
+          - [431.66925903424715, 234.88874011448232]
+          - [355.7811657324547, 262.54792424788053]
+          - [277.7053863370105, 247.32439163716236]
+          point: 8
+        margins:
+          depth_m: {index: 7, required: 0.0, slack: 0.7749524421671621, value: 0.4900910908897045, w: 1.0}
+          image_px: {index: 0, required: 5.0, side: left, slack: 0.6460420210362815, value: 160.05008504870756, w: 1.0}
+          obstacle_m: {index: 0, required: 0.08, slack: 0.6460413507766047, value: 0.13168330806212838, w: 0.49480330222610913}
+        method: maxmin
+        metric: true
+        solver: {iterations: 12, name: ipopt, solves: 1, status: solve_succeeded}
+        status: certified
+        timings_ms: {certification: 0.192103, estimation: 3.034216, planning: 68.995158}
+        trajectory:
+          coefficients:
+            rotation:
+            - [0.0, 0.0, 0.0, 1.0]
+            - [-0.01917009455113133, -0.2564147050547214, -0.02888266178903471, -0.034053746791311665]
+            - [3.1607781879113006e-05, 2.3349317205267894e-06, 1.2798829638005493e-05, 4.046274442032205e-07]
+            rotation_degree: 2
+            translation:
+            - [0.0, 0.0, 0.0]
+            - [0.5777875981690122, -0.23112821936340508, -0.272051741394548]
+            - [-0.15312854945318233, 0.1756607111122636, 0.43904889068810926]
+            translation_degree: 2
+          parametrization: polynomial
+          samples:
+          - R:
+            - [1.0, 0.0, 0.0]
+            - [0.0, 1.0, 0.0]
+            - [0.0, 0.0, 1.0]
+            t: [0.0, 0.0, 0.0]
+            w: 0.0
+          - R:
+            - [0.9661324851574273, 0.03137449973111139, -0.25613211803707087]
+            - [-0.026378007647405208, 0.9993892381886135, 0.022920543303692052]
+            - [0.25669480290042296, -0.01538802649482648, 0.9663700051245939]
+            t: [0.2506116617212105, -0.07164893190363664, -0.026263648025246694]
+            w: 0.5
+          - R:
+            - [0.8668384549212218, 0.06558818478177608, -0.4942562929157509]
+            - [-0.04595880576948948, 0.9976004986737776, 0.0517786946346907]
+            - [0.49646639487686506, -0.022168334688510146, 0.8677728295441769]
+            t: [0.4246590487158298, -0.05546750825114147, 0.16699714929356124]
+            w: 1.0
+        virtual_trajectories:
+        - point: 0
+          points:
+          - [-0.28020175719296025, -0.11371392765772705]
+          - [-0.3273541075559965, -0.03174592663434633]
+          - [-0.4138370115146336, -0.09409147746446293]
+        - point: 1
+          points:
+          - [-0.21304617432658238, -0.037934655038402425]
+          - [-0.27746185101748944, 0.035453582412786254]
+          - [-0.3738016265158675, -0.020651597810988794]
+        - point: 2
+          points:
+          - [-0.07325383846591134, -0.01516872704478539]
+          - [-0.15061966600079585, 0.051982957791018095]
+          - [-0.2442410389586946, -0.002777512199251491]
+        - point: 3
+          points:
+          - [-0.04007025580057837, 0.017413443291345837]
+          - [-0.11907027731480686, 0.08368899467741647]
+          - [-0.21030760709567387, 0.03673547554048685]
+        - point: 4
+          points:
+          - [-0.01194399014196498, 0.04944321419468452]
+          - [-0.08856928068415992, 0.11609153343292147]
+          - [-0.17335177259363999, 0.07946528070053195]
+        - point: 5
+          points:
+          - [0.14513681933152664, -0.14339566011619892]
+          - [-0.028576646967391442, -0.03537917000733966]
+          - [-0.21571218527847313, -0.10801240901751075]
+        - point: 6
+          points:
+          - [0.1453061847491204, -0.05844426062273566]
+          - [-0.029661622089445984, 0.04196384353232505]
+          - [-0.21709158217405986, -0.015474563982397637]
+        - point: 7
+          points:
+          - [0.21410886686180966, -0.1435864944174994]
+          - [0.04045877189674938, -0.03560674819080335]
+          - [-0.13913085977220827, -0.10739034944319614]
+        - point: 8
+          points:
+          - [0.21783548612615616, -0.05495003594733703]
+          - [0.04135154821501098, 0.04562881544683829]
+          - [-0.14022003177439415, -0.009729484955773221]
+
+  schemas:
+    # ------------------------------------------------------------------ basics
+    Vector2:
+      type: array
+      items: {type: number}
+      minItems: 2
+      maxItems: 2
+    Vector3:
+      type: array
+      items: {type: number}
+      minItems: 3
+      maxItems: 3
+    Vector4:
+      type: array
+      items: {type: number}
+      minItems: 4
+      maxItems: 4
+    Matrix3:
+      description: A 3x3 matrix as three rows of three numbers.
+      type: array
+      items: {$ref: '#/components/schemas/Vector3'}
+      minItems: 3
+      maxItems: 3
+    Pixel:
+      description: A pixel (u, v), u right and v down; (0, 0) is the centre of the top-left pixel. Pixels.
+      $ref: '#/components/schemas/Vector2'
+    PixelOrNull:
+      description: A pixel, or null where the point cannot be projected (behind the camera or outside the lens's image).
+      anyOf:
+        - $ref: '#/components/schemas/Pixel'
+        - type: 'null'
+    JsonPointer:
+      description: An RFC 6901 JSON Pointer into the request body (`""` is the whole document).
+      type: string
+      pattern: '^(/([^~/]|~[01])*)*$'
+
+    # ----------------------------------------------------------------- request
+    Camera:
+      description: |
+        The camera intrinsics, the unified (Mei/Geyer) model: a point p of the
+        camera frame projects to (m_x, m_y) = (p_x, p_y) / (p_z + xi |p|), then
+        u = fx m_x + skew m_y + cx, v = fy m_y + cy. A pinhole camera is the
+        unified model with xi = 0 (and has no `xi` member).
+      type: object
+      additionalProperties: false
+      required: [model, fx, fy, cx, cy, width, height]
+      properties:
+        model:
+          description: '`pinhole` (xi = 0; `xi` must be absent) or `unified` (`xi` required).'
+          enum: [pinhole, unified]
+        fx: {type: number, exclusiveMinimum: 0, description: 'Focal length along u, pixels.'}
+        fy: {type: number, exclusiveMinimum: 0, description: 'Focal length along v, pixels.'}
+        cx: {type: number, description: 'Principal point u, pixels.'}
+        cy: {type: number, description: 'Principal point v, pixels.'}
+        skew: {type: number, default: 0, description: 'Skew, pixels (u gets skew times m_y). Written only when nonzero.'}
+        xi:
+          type: number
+          minimum: 0
+          description: Mirror parameter of the unified model (0 pinhole, 0 < xi < 1 fisheye, 1 parabolic, > 1 both sheets), dimensionless.
+        width: {type: integer, minimum: 1, maximum: 2147483647, description: 'Image width, pixels.'}
+        height: {type: integer, minimum: 1, maximum: 2147483647, description: 'Image height, pixels.'}
+        dead_zone_radius_px:
+          type: number
+          minimum: 0
+          description: Radius of a disk around the principal point that features must avoid (e.g. a catadioptric camera's own reflection), pixels. Written only when positive.
+      if:
+        properties: {model: {const: unified}}
+        required: [model]
+      then:
+        required: [xi]
+      else:
+        not: {required: [xi]}
+
+    Correspondence:
+      description: One target point seen in both views.
+      type: object
+      additionalProperties: false
+      required: [initial, desired]
+      properties:
+        initial: {$ref: '#/components/schemas/Pixel', description: 'The point''s pixel in the initial view.'}
+        desired: {$ref: '#/components/schemas/Pixel', description: 'The point''s pixel in the desired (recorded) view.'}
+
+    Scale:
+      description: What fixes the metric scale of a two-view estimate.
+      type: object
+      additionalProperties: false
+      required: [distance_m]
+      properties:
+        distance_m: {type: number, exclusiveMinimum: 0, description: 'Distance between the two camera centres, |t_initial_desired|, metres.'}
+
+    Obstacle:
+      description: A sphere the camera centre must stay out of, |t(w) - center_m| >= safe_distance_m (Shen–Chesi (26)–(28)).
+      type: object
+      additionalProperties: false
+      required: [center_m, safe_distance_m]
+      properties:
+        center_m: {$ref: '#/components/schemas/Vector3', description: 'Centre, initial camera frame, metres.'}
+        safe_distance_m: {type: number, exclusiveMinimum: 0, description: 'Smallest allowed distance of the camera centre, metres.'}
+
+    HalfSpace:
+      description: A half-space the camera centre must stay in, normal · t(w) >= offset_m (Chesi (31)).
+      type: object
+      additionalProperties: false
+      required: [normal, offset_m]
+      properties:
+        normal: {$ref: '#/components/schemas/Vector3', description: 'Normal, initial camera frame, nonzero (any length; 400 invalid_value when zero).'}
+        offset_m: {type: number, description: 'Offset, metres times |normal|.'}
+
+    Constraints:
+      description: What the path must respect for every w in [0, 1]; every member optional.
+      type: object
+      additionalProperties: false
+      properties:
+        image_margin_px:
+          type: number
+          minimum: 0
+          default: 0
+          description: |
+            Every feature stays this far inside the pixel-centre rectangle
+            [0, width - 1] x [0, height - 1], pixels. It must leave some of
+            the image (2 margin < min(width, height) - 1), else 400
+            invalid_constraint.
+        min_depth_m:
+          type: number
+          minimum: 0
+          description: Every feature stays at least this far in front of the camera along its optical axis, metres (needs a metric scale, else 422 scale_required). Absent, depth > 0 only.
+        obstacles:
+          type: array
+          items: {$ref: '#/components/schemas/Obstacle'}
+          description: Needs a metric scale (else 422 scale_required) when not empty.
+        workspace:
+          type: array
+          items: {$ref: '#/components/schemas/HalfSpace'}
+          description: Needs a metric scale (else 422 scale_required) when not empty.
+        max_linear_speed_mps: {type: number, exclusiveMinimum: 0, description: 'Robot speed limit of the camera centre (PBVS bounds), metres per second.'}
+        max_angular_speed_radps: {type: number, exclusiveMinimum: 0, description: 'Robot angular speed limit (PBVS bounds), radians per second.'}
+
+    Planner:
+      description: How to plan; every member optional (absent = the default).
+      type: object
+      additionalProperties: false
+      properties:
+        method:
+          description: |
+            `maxmin` (Ipopt, max–min of the normalized slacks), `sos` (CSDP,
+            sum-of-squares certificates; pinhole cameras without a dead zone
+            only, else 422 method_unsupported) or `pbvs` (Wang's convex QP
+            over a receding horizon; needs a metric pose and a pinhole camera,
+            else 422 method_unsupported).
+          enum: [maxmin, sos, pbvs]
+          default: maxmin
+        rotation_degree:
+          type: integer
+          minimum: 1
+          maximum: 4
+          default: 2
+          description: Degree sigma of the Euler-parameter polynomial r(w). A pair too high to certify on this lens is a 400 invalid_planner_options.
+        translation_degree: {type: integer, minimum: 1, maximum: 4, default: 2, description: 'Degree tau of the translation polynomial t(w).'}
+        objective:
+          description: '`feasible` stops at the first path that keeps every margin; `max_margin` maximizes the smallest normalized slack.'
+          enum: [feasible, max_margin]
+          default: max_margin
+        time_limit_ms: {type: number, exclusiveMinimum: 0, default: 1000, description: 'Wall-clock budget of the planning call, milliseconds (422 time_limit when it runs out uncertified).'}
+        sample_period_s: {type: number, exclusiveMinimum: 0, default: 0.02, description: 'PBVS: the sample period Ts of Wang (20), seconds.'}
+        horizon_steps: {type: integer, minimum: 1, maximum: 1000, default: 50, description: 'PBVS: the horizon N of Wang (24), steps.'}
+
+    PlanRequest:
+      description: |
+        What the user observed (camera, correspondences, optionally a target
+        model or the distance between the cameras) and what the plan must
+        respect. Beyond the schema the server checks: every pixel inside its
+        image ([-0.5, width - 0.5] x [-0.5, height - 0.5], 400
+        pixel_out_of_image) and back-projectable (400
+        pixel_not_back_projectable), no correspondence twice (400
+        duplicate_correspondence), `target_model` as long as `correspondences`
+        (400 target_model_size_mismatch) and not degenerate (400
+        invalid_target_model).
+      type: object
+      additionalProperties: false
+      required: [camera, correspondences]
+      properties:
+        camera: {$ref: '#/components/schemas/Camera'}
+        correspondences:
+          description: |
+            At least 4 (a planar target, a pure rotation or a known target
+            model; 8 for a general scene, else 422 too_few_correspondences
+            when 4–7 points fit neither a plane nor a rotation), at most 10000
+            (400 out_of_range at `/correspondences`: the planner's cost grows
+            with them and no target needs as many). Fewer than 4 is a 400
+            too_few_correspondences.
+          type: array
+          items: {$ref: '#/components/schemas/Correspondence'}
+          minItems: 4
+          maxItems: 10000
+        target_model:
+          description: The target's points in the desired camera frame, metres, in correspondence order (PnP; fixes the metric scale).
+          type: array
+          items: {$ref: '#/components/schemas/Vector3'}
+        scale: {$ref: '#/components/schemas/Scale'}
+        constraints: {$ref: '#/components/schemas/Constraints'}
+        planner: {$ref: '#/components/schemas/Planner'}
+
+    # -------------------------------------------------------------------- plan
+    PlannedConstraints:
+      description: The constraints as planned (defaults filled in, workspace normals made unit).
+      type: object
+      additionalProperties: false
+      required: [image_margin_px, obstacles, workspace]
+      properties:
+        image_margin_px: {type: number, minimum: 0, description: 'Pixels.'}
+        min_depth_m: {type: number, minimum: 0, description: 'Metres.'}
+        obstacles:
+          type: array
+          items: {$ref: '#/components/schemas/Obstacle'}
+        workspace:
+          description: Half-spaces with unit normals (initial camera frame); offset_m in metres.
+          type: array
+          items: {$ref: '#/components/schemas/HalfSpace'}
+        max_linear_speed_mps: {type: number, exclusiveMinimum: 0, description: 'Metres per second.'}
+        max_angular_speed_radps: {type: number, exclusiveMinimum: 0, description: 'Radians per second.'}
+
+    PerView:
+      description: One value per view, pixels.
+      type: object
+      additionalProperties: false
+      required: [initial, desired]
+      properties:
+        initial: {type: number, minimum: 0}
+        desired: {type: number, minimum: 0}
+
+    Estimate:
+      description: |
+        The relative pose and structure estimated from the correspondences:
+        p_initial = R_initial_desired p_desired + t_initial_desired.
+      type: object
+      additionalProperties: false
+      required: [method, R_initial_desired, t_initial_desired, scale, has_depth, points_initial, inliers, num_inliers,
+                 reprojection_rms_px, linear_reprojection_rms_px, refinement_iterations, ambiguous]
+      properties:
+        method:
+          description: The model chosen (by GRIC for two views; `pnp` with a target model).
+          enum: [essential, homography, pure_rotation, pnp]
+        R_initial_desired: {$ref: '#/components/schemas/Matrix3', description: 'Rotation of the desired camera in the initial camera frame (rows).'}
+        t_initial_desired: {$ref: '#/components/schemas/Vector3', description: 'Desired camera centre in the initial camera frame: unit norm when scale is unit, metres when metric, zero for a pure rotation.'}
+        scale: {enum: [unit, metric], description: 'Whether lengths are metres (metric) or units of |t_initial_desired|.'}
+        has_depth: {type: boolean, description: 'False for a pure rotation (points_initial are then unit bearings).'}
+        points_initial:
+          description: The target points in the initial camera frame, units of t (metres when metric), one per correspondence.
+          type: array
+          items: {$ref: '#/components/schemas/Vector3'}
+        inliers:
+          description: One per correspondence; outliers are left out of planning.
+          type: array
+          items: {type: boolean}
+        num_inliers: {type: integer, minimum: 0}
+        reprojection_rms_px: {$ref: '#/components/schemas/PerView', description: 'Reprojection RMS over the inliers after refinement, pixels.'}
+        linear_reprojection_rms_px: {$ref: '#/components/schemas/PerView', description: 'Reprojection RMS before refinement, pixels.'}
+        refinement_iterations: {type: integer, minimum: 0}
+        ambiguous: {type: boolean, description: 'Homography only: the two-fold planar ambiguity was resolved by preferring the plane seen more frontally.'}
+        alternative:
+          description: The homography's other decomposition.
+          type: object
+          additionalProperties: false
+          required: [R_initial_desired, t_initial_desired]
+          properties:
+            R_initial_desired: {$ref: '#/components/schemas/Matrix3'}
+            t_initial_desired: {$ref: '#/components/schemas/Vector3'}
+
+    PolynomialPath:
+      description: |
+        r(w) = sum_i rotation[i] w^i, Euler parameters (r1, r2, r3, r4) =
+        (sin(theta/2) u, cos(theta/2)), vector part first, scalar last
+        (Chesi (21)), not normalized: R(w) = E(r(w)) / |r(w)|^2 (Chesi (17));
+        t(w) = sum_i translation[i] w^i (Chesi (16)), initial camera frame,
+        metres (units of |t_initial_desired| when not metric). Lowest degree
+        first, so rotation has rotation_degree + 1 rows.
+      type: object
+      additionalProperties: false
+      required: [rotation_degree, translation_degree, rotation, translation]
+      properties:
+        rotation_degree: {type: integer, minimum: 1, maximum: 4}
+        translation_degree: {type: integer, minimum: 1, maximum: 4}
+        rotation:
+          type: array
+          items: {$ref: '#/components/schemas/Vector4'}
+          minItems: 2
+          maxItems: 5
+        translation:
+          type: array
+          items: {$ref: '#/components/schemas/Vector3'}
+          minItems: 2
+          maxItems: 5
+
+    SampledMotion:
+      description: 'PBVS (Wang (20)): the camera-frame twist (linear_velocity_camera_mps, angular_velocity_camera_radps) is held constant over each sample period, step k on [k Ts, (k + 1) Ts).'
+      type: object
+      additionalProperties: false
+      required: [sample_period_s, linear_velocity_camera_mps, linear_velocity_initial_mps, angular_velocity_camera_radps]
+      properties:
+        sample_period_s: {type: number, exclusiveMinimum: 0, description: 'Ts, seconds.'}
+        linear_velocity_camera_mps:
+          description: Camera-centre velocity per step in the moving camera frame (the held quantity), metres per second.
+          type: array
+          items: {$ref: '#/components/schemas/Vector3'}
+          minItems: 1
+        linear_velocity_initial_mps:
+          description: The same velocity in the initial camera frame at the start of each step (it turns with the camera during the step), metres per second.
+          type: array
+          items: {$ref: '#/components/schemas/Vector3'}
+          minItems: 1
+        angular_velocity_camera_radps:
+          description: Angular velocity per step, current camera frame, radians per second.
+          type: array
+          items: {$ref: '#/components/schemas/Vector3'}
+          minItems: 1
+
+    PoseSample:
+      description: T_initial_camera(w), the camera at w in the initial camera frame.
+      type: object
+      additionalProperties: false
+      required: [w, R, t]
+      properties:
+        w: {type: number, minimum: 0, maximum: 1, description: 'Path parameter.'}
+        R: {$ref: '#/components/schemas/Matrix3', description: 'R_initial_camera(w) (rows).'}
+        t: {$ref: '#/components/schemas/Vector3', description: 't_initial_camera(w), metres (units of |t_initial_desired| when not metric).'}
+
+    Trajectory:
+      type: object
+      additionalProperties: false
+      required: [parametrization, samples]
+      properties:
+        parametrization:
+          description: '`polynomial` (maxmin, sos: `coefficients` given) or `sampled_motion` (pbvs: `motion` given).'
+          enum: [polynomial, sampled_motion]
+        coefficients: {$ref: '#/components/schemas/PolynomialPath'}
+        motion: {$ref: '#/components/schemas/SampledMotion'}
+        samples:
+          description: N poses at w = k / (N - 1), k = 0 .. N - 1 (N = 101).
+          type: array
+          items: {$ref: '#/components/schemas/PoseSample'}
+          minItems: 2
+      if:
+        properties: {parametrization: {const: polynomial}}
+      then:
+        required: [coefficients]
+        not: {required: [motion]}
+      else:
+        required: [motion]
+        not: {required: [coefficients]}
+
+    ImageTrajectory:
+      description: One inlier feature's pixel along the path, aligned with trajectory.samples (Chesi (28)'s corrected trajectory through the real lens).
+      type: object
+      additionalProperties: false
+      required: [point, pixels]
+      properties:
+        point: {type: integer, minimum: 0, description: 'Index of the correspondence.'}
+        pixels:
+          type: array
+          items: {$ref: '#/components/schemas/PixelOrNull'}
+          minItems: 2
+
+    VirtualTrajectory:
+      description: One inlier feature on the virtual plane of the unified model (Shen–Chesi (40)), dimensionless, aligned with trajectory.samples.
+      type: object
+      additionalProperties: false
+      required: [point, points]
+      properties:
+        point: {type: integer, minimum: 0, description: 'Index of the correspondence.'}
+        points:
+          type: array
+          items:
+            anyOf:
+              - $ref: '#/components/schemas/Vector2'
+              - type: 'null'
+          minItems: 2
+
+    ConstraintKind:
+      description: |
+        A constraint kind, named with its unit: `image_px` (distance of a
+        feature inside the margin rectangle, pixels), `depth_m` (depth along
+        the optical axis), `dead_zone_px` (distance outside the dead zone,
+        pixels), `obstacle_m` (distance of the camera centre to an obstacle
+        centre), `workspace_m` (normal · t - offset); `_m` kinds are in units
+        of |t_initial_desired| when the plan is not metric.
+      enum: [image_px, depth_m, dead_zone_px, obstacle_m, workspace_m]
+
+    Margin:
+      description: |
+        The certified minimum of one constraint kind over the whole path
+        w in [0, 1] (exact, not sampled) and where it is attained.
+      type: object
+      additionalProperties: false
+      required: [value, required, slack, w, index]
+      properties:
+        value: {type: number, description: 'The minimum over w in [0, 1], in the kind''s unit.'}
+        required: {type: number, description: 'What the constraint requires, in the kind''s unit.'}
+        slack: {type: number, description: '(value - required) / reference, dimensionless; >= 0 when the constraint holds.'}
+        w: {type: number, minimum: 0, maximum: 1, description: 'Where the minimum is attained.'}
+        index: {type: integer, minimum: 0, description: 'The correspondence (image, depth, dead zone), the obstacle or the half-space.'}
+
+    ImageMargin:
+      description: A Margin of kind image_px, with the image side it is nearest to.
+      type: object
+      additionalProperties: false
+      required: [value, required, slack, w, index, side]
+      properties:
+        value: {type: number}
+        required: {type: number}
+        slack: {type: number}
+        w: {type: number, minimum: 0, maximum: 1}
+        index: {type: integer, minimum: 0}
+        side: {enum: [left, right, top, bottom]}
+
+    Margins:
+      description: The smallest certified minimum of each kind present in the plan.
+      type: object
+      additionalProperties: false
+      properties:
+        image_px: {$ref: '#/components/schemas/ImageMargin'}
+        depth_m: {$ref: '#/components/schemas/Margin'}
+        dead_zone_px: {$ref: '#/components/schemas/Margin'}
+        obstacle_m: {$ref: '#/components/schemas/Margin'}
+        workspace_m: {$ref: '#/components/schemas/Margin'}
+
+    BindingConstraint:
+      description: The constraint with the smallest normalized slack over the path (a Margin with its kind; `side` for image_px only).
+      type: object
+      additionalProperties: false
+      required: [kind, value, required, slack, w, index]
+      properties:
+        kind: {$ref: '#/components/schemas/ConstraintKind'}
+        value: {type: number}
+        required: {type: number}
+        slack: {type: number}
+        w: {type: number, minimum: 0, maximum: 1}
+        index: {type: integer, minimum: 0}
+        side: {enum: [left, right, top, bottom]}
+      if:
+        properties: {kind: {const: image_px}}
+      then:
+        required: [side]
+      else:
+        not: {required: [side]}
+
+    BindingOrNull:
+      anyOf:
+        - $ref: '#/components/schemas/BindingConstraint'
+        - type: 'null'
+
+    Certificate:
+      description: "Planner-independent: every constraint's exact minimum over the continuous path."
+      type: object
+      additionalProperties: false
+      required: [certified, method, atoms, binding]
+      properties:
+        certified: {const: true, description: 'Every constraint holds for every w in [0, 1] (always true in a stored plan).'}
+        method:
+          description: '`exact_minimum_bernstein` (polynomial paths) or `lipschitz_subdivision` (PBVS sampled motions).'
+          enum: [exact_minimum_bernstein, lipschitz_subdivision]
+        atoms: {type: integer, minimum: 1, description: 'Number of constraint atoms certified.'}
+        binding: {$ref: '#/components/schemas/BindingOrNull'}
+        sos:
+          description: 'sos only: the numerical quality of the SOS certificates.'
+          type: object
+          additionalProperties: false
+          required: [min_gram_eigenvalue, max_residual]
+          properties:
+            min_gram_eigenvalue: {type: number, description: 'Smallest eigenvalue of any Gram matrix.'}
+            max_residual: {type: number, minimum: 0, description: 'Largest coefficient-matching residual of the SOS identities.'}
+
+    Solver:
+      type: object
+      additionalProperties: false
+      required: [name, status, iterations, solves]
+      properties:
+        name: {enum: [ipopt, csdp, pbvs-qp], description: 'The numerical back end.'}
+        status: {type: string, description: 'The back end''s own status word (e.g. solve_succeeded); informative, not stable.'}
+        iterations: {type: integer, minimum: 0, description: 'Solver iterations, summed over solves.'}
+        solves: {type: integer, minimum: 0, description: 'Solver calls (active-set rounds, bisection steps, horizons).'}
+
+    Timings:
+      description: Wall-clock times, milliseconds.
+      type: object
+      additionalProperties: false
+      required: [estimation, planning, certification]
+      properties:
+        estimation: {type: number, minimum: 0}
+        planning: {type: number, minimum: 0}
+        certification: {type: number, minimum: 0}
+
+    Plan:
+      description: |
+        A certified plan (the format of api/include/vsplan/api/plan_codec.h
+        and `vsplan plan`) plus its `id`. Poses are T_initial_camera(w) in the
+        initial camera frame; lengths in metres when `metric`, else in units
+        of |t_initial_desired|. A plan that is not certified is never
+        returned as a plan: it is a 422 problem.
+      type: object
+      additionalProperties: false
+      required: [id, status, certified, method, metric, camera, constraints, estimate, trajectory, image_trajectories,
+                 virtual_trajectories, margins, certificate, solver, timings_ms]
+      properties:
+        id:
+          description: The plan's id in the store (URL-safe).
+          type: string
+          pattern: '^[A-Za-z0-9_-]{1,64}$'
+        status: {const: certified, description: 'The plan status; the others (infeasible, time_limit, solver_failed) are 422 problems.'}
+        certified: {const: true}
+        method: {enum: [maxmin, sos, pbvs], description: 'The planner used.'}
+        metric: {type: boolean, description: 'Whether lengths are metres.'}
+        camera: {$ref: '#/components/schemas/Camera', description: 'The intrinsics planned with (request format).'}
+        constraints: {$ref: '#/components/schemas/PlannedConstraints'}
+        estimate: {$ref: '#/components/schemas/Estimate'}
+        trajectory: {$ref: '#/components/schemas/Trajectory'}
+        image_trajectories:
+          type: array
+          items: {$ref: '#/components/schemas/ImageTrajectory'}
+          minItems: 1
+        virtual_trajectories:
+          type: array
+          items: {$ref: '#/components/schemas/VirtualTrajectory'}
+          minItems: 1
+        margins:
+          $ref: '#/components/schemas/Margins'
+          required: [image_px, depth_m]
+        certificate: {$ref: '#/components/schemas/Certificate'}
+        solver: {$ref: '#/components/schemas/Solver'}
+        timings_ms: {$ref: '#/components/schemas/Timings'}
+
+    # -------------------------------------------------------------- operations
+    Health:
+      type: object
+      additionalProperties: false
+      required: [status]
+      properties:
+        status: {const: ok}
+    Ready:
+      type: object
+      additionalProperties: false
+      required: [status, workers, idle_workers]
+      properties:
+        status: {const: ready}
+        workers: {type: integer, minimum: 1, description: 'Planning worker processes running.'}
+        idle_workers: {type: integer, minimum: 0, description: 'Of those, the ones not planning now (<= workers).'}
+    NotReady:
+      type: object
+      additionalProperties: false
+      required: [status, workers, idle_workers]
+      properties:
+        status: {const: not_ready}
+        workers: {type: integer, minimum: 0}
+        idle_workers: {type: integer, minimum: 0}
+
+    # ---------------------------------------------------------------- problems
+    ErrorCode:
+      description: |
+        Every error code, with its HTTP status. Request validation (400, on
+        `POST /v1/plans`): `invalid_json` (not JSON, NaN/Infinity, a duplicate
+        key), `unknown_field`, `missing_field`, `wrong_type` (including 640.5
+        for an integer), `out_of_range` (a value or an array size),
+        `non_finite` (a number beyond the double range such as 1e400),
+        `invalid_value` (an unknown enum name, a zero normal, xi on a
+        pinhole), `invalid_camera`, `too_few_correspondences` (fewer than 4),
+        `non_finite_pixel`, `pixel_out_of_image`, `pixel_not_back_projectable`,
+        `duplicate_correspondence`, `target_model_size_mismatch`,
+        `invalid_target_model`, `invalid_scale`, `invalid_constraint` (e.g. an
+        image margin that leaves no image), `invalid_planner_options` (e.g.
+        degrees too high to certify on the lens). Query parameters (400):
+        `invalid_parameter`. Not planned (422): `no_solution_in_front`,
+        `too_few_inliers`, `degenerate_geometry`, `too_few_correspondences`
+        (4–7 points that fit neither a plane nor a rotation),
+        `scale_required`, `method_unsupported`, and, for a plan computed but
+        not certified, its status `infeasible`, `time_limit` or
+        `solver_failed`. Routes: `not_found` (404), `plan_not_found` (404),
+        `method_not_allowed` (405). Transport: `bad_request` (400, not
+        HTTP/1.1), `payload_too_large` (413), `uri_too_long` (414), `unsupported_media_type` (415).
+        Server: `solver_crashed` (500, a planning worker died),
+        `internal_error` (500, a bug), `deadline_exceeded` (503, the request
+        timeout ran out) and `not_ready` (503, no planning worker).
+      enum: [invalid_json, unknown_field, missing_field, wrong_type, out_of_range, non_finite, invalid_value,
+             invalid_camera, too_few_correspondences, non_finite_pixel, pixel_out_of_image, pixel_not_back_projectable,
+             duplicate_correspondence, target_model_size_mismatch, invalid_target_model, invalid_scale,
+             invalid_constraint, invalid_planner_options, invalid_parameter,
+             no_solution_in_front, too_few_inliers, degenerate_geometry, scale_required, method_unsupported,
+             infeasible, time_limit, solver_failed,
+             bad_request, uri_too_long, not_found, plan_not_found, method_not_allowed, payload_too_large, unsupported_media_type,
+             solver_crashed, internal_error, deadline_exceeded, not_ready]
+
+    RequestErrorCode:
+      description: The codes of a 400 on `POST /v1/plans` (see ErrorCode).
+      enum: [invalid_json, unknown_field, missing_field, wrong_type, out_of_range, non_finite, invalid_value,
+             invalid_camera, too_few_correspondences, non_finite_pixel, pixel_out_of_image, pixel_not_back_projectable,
+             duplicate_correspondence, target_model_size_mismatch, invalid_target_model, invalid_scale,
+             invalid_constraint, invalid_planner_options]
+
+    ProblemType:
+      description: 'https://vsplan.dev/problems/ followed by the code.'
+      type: string
+      pattern: '^https://vsplan\.dev/problems/[a-z][a-z0-9_]*$'
+    ProblemTitle:
+      description: A short, human-readable summary of the code (the same for every occurrence of the code).
+      type: string
+      minLength: 1
+    ProblemDetail:
+      description: What went wrong with this request, for a person.
+      type: string
+      minLength: 1
+
+    FieldViolation:
+      description: One violation of the request format.
+      type: object
+      additionalProperties: false
+      required: [code, field, message]
+      properties:
+        code: {$ref: '#/components/schemas/RequestErrorCode'}
+        field: {$ref: '#/components/schemas/JsonPointer'}
+        message: {type: string, minLength: 1, description: 'Names the field, e.g. "/camera/fx must be > 0, got -3".'}
+
+    RequestProblem:
+      description: The request is not valid; `errors` lists every violation, the first repeated in `code` and `field`.
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code, errors]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 400}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {$ref: '#/components/schemas/RequestErrorCode'}
+        field: {$ref: '#/components/schemas/JsonPointer'}
+        errors:
+          type: array
+          items: {$ref: '#/components/schemas/FieldViolation'}
+          minItems: 1
+
+    ParameterProblem:
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code, field]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 400}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: invalid_parameter}
+        field: {description: '`/` followed by the query parameter''s name, e.g. `/view`.', $ref: '#/components/schemas/JsonPointer'}
+
+    UnplannableProblem:
+      description: |
+        The request is valid but no certified plan can be given. For
+        `infeasible`, `time_limit` and `solver_failed` a plan was computed:
+        `plan_status` repeats the code (`status` stays the HTTP status, as
+        RFC 9457 wants), `method` is the planner that computed it, `margins`
+        is the plan's margins
+        object (`{}` when the planner produced no path) and `binding` the
+        plan's certificate.binding (null when there is none); for the other
+        codes these three members are absent.
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 422}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code:
+          enum: [no_solution_in_front, too_few_inliers, degenerate_geometry, too_few_correspondences, scale_required,
+                 method_unsupported, infeasible, time_limit, solver_failed]
+        field: {$ref: '#/components/schemas/JsonPointer'}
+        plan_status: {enum: [infeasible, time_limit, solver_failed], description: 'The computed plan''s status (equals code).'}
+        method: {enum: [maxmin, sos, pbvs], description: 'The planner that computed the plan.'}
+        margins: {$ref: '#/components/schemas/Margins'}
+        binding: {$ref: '#/components/schemas/BindingOrNull'}
+      if:
+        properties: {code: {enum: [infeasible, time_limit, solver_failed]}}
+        required: [code]
+      then:
+        required: [plan_status, method, margins, binding]
+      else:
+        not:
+          anyOf:
+            - required: [plan_status]
+            - required: [method]
+            - required: [margins]
+            - required: [binding]
+
+    PlanNotFoundProblem:
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 404}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: plan_not_found}
+
+    NotFoundProblem:
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 404}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: not_found}
+
+    MethodNotAllowedProblem:
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 405}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: method_not_allowed}
+
+    PayloadTooLargeProblem:
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 413}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: payload_too_large}
+
+    UnsupportedMediaTypeProblem:
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 415}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: unsupported_media_type}
+
+    ServerErrorProblem:
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 500}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code:
+          description: '`solver_crashed`: the planning worker process died (e.g. a solver called exit() or abort()); `internal_error`: a bug.'
+          enum: [solver_crashed, internal_error]
+
+    ServiceUnavailableProblem:
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 503}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code:
+          description: '`deadline_exceeded`: the request took longer than `--request-timeout-ms` (its worker was freed); `not_ready`: no planning worker is running (see `GET /readyz`).'
+          enum: [deadline_exceeded, not_ready]
+
+    UriTooLongProblem:
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 414}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: uri_too_long}
+
+    BadRequestProblem:
+      description: The request is not valid HTTP/1.1 (e.g. a malformed request line).
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 400}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: bad_request}

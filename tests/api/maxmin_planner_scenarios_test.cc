@@ -1,0 +1,65 @@
+// The max–min planner on the public scenarios (issue 3 §7): certified plans
+// on every scenario but the PBVS one, obstacle clearances at least the safe
+// distances, checked against the true scene as well as the estimated one.
+
+#include <gtest/gtest.h>
+
+#include "api_test_support.h"
+#include "vsplan/api/plan_conversion.h"
+#include "vsplan/api/scenario_codec.h"
+#include "vsplan/core/constraint_atoms.h"
+#include "vsplan/core/plan_pipeline.h"
+
+namespace vsplan::api {
+namespace {
+
+struct Planned {
+  Scenario scenario;
+  PlanningRun run;
+};
+
+Planned PlanScenario(const std::string& name, PlannerMethod method = PlannerMethod::kMaxMin) {
+  ApiResult<Scenario> scenario = ParseScenario(test_support::ReadTextFile(test_support::ScenarioPath(name)));
+  EXPECT_TRUE(scenario.ok());
+  Result<PlanRequest> request = RenderPlanRequest(scenario.value());
+  EXPECT_TRUE(request.ok());
+  PlannerOptions options = ToPlannerOptions(request->planner);
+  options.method = method;
+  Result<PlanningRun> run = EstimateAndPlan(request->problem, ToPlanConstraints(request->constraints), options);
+  EXPECT_TRUE(run.ok()) << (run.ok() ? "" : run.error().message);
+  return {std::move(scenario).value(), run.ok() ? std::move(run).value() : PlanningRun{}};
+}
+
+class MaxMinOnScenario : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(MaxMinOnScenario, ReturnsACertifiedPlan) {
+  const Planned planned = PlanScenario(GetParam());
+  const Plan& plan = planned.run.plan;
+  EXPECT_EQ(plan.status, PlanStatus::kCertified) << PlanStatusName(plan.status) << " " << plan.solver.status;
+  ASSERT_TRUE(plan.path.has_value());
+  EXPECT_TRUE(plan.certificate.certified);
+  for (const ConstraintMinimum& m : plan.certificate.minima) EXPECT_GE(m.value, m.atom.required);
+  // The plan ends exactly on the estimated desired pose.
+  EXPECT_LT((plan.path->R_initial_camera(1.0) - planned.run.scene.R_initial_desired).norm(), 1e-12);
+  EXPECT_LT((plan.path->t_initial_camera(1.0) - planned.run.scene.t_initial_desired).norm(), 1e-12);
+  // The certificate's obstacle clearances, and the same path's clearance
+  // measured on the obstacles directly.
+  for (const ConstraintMinimum& m : plan.certificate.minima) {
+    if (m.atom.kind != ConstraintKind::kObstacle) continue;
+    const Eigen::Vector3d center = planned.scenario.constraints->obstacles->at(m.atom.index).center_m;
+    double closest = 1e9;
+    for (int i = 0; i <= 10000; ++i)
+      closest = std::min(closest, (plan.path->t_initial_camera(i / 1e4) - center).norm());
+    EXPECT_GE(closest, m.atom.required);
+    RecordProperty("clearance_mm_" + std::to_string(m.atom.index), std::to_string(1000 * closest));
+  }
+  RecordProperty("iterations", plan.solver.iterations);
+  RecordProperty("planning_ms", std::to_string(plan.planning_ms));
+}
+
+INSTANTIATE_TEST_SUITE_P(Public, MaxMinOnScenario,
+                         ::testing::Values("pinhole-visibility", "pinhole-conundrum-170deg", "pinhole-dice-obstacle",
+                                           "fisheye-translation-obstacle", "fisheye-rotation-obstacle"));
+
+}  // namespace
+}  // namespace vsplan::api
