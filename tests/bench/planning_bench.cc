@@ -1,0 +1,106 @@
+// Planning speed (issue 3 §7): each planner alone on a fixed estimate, and
+// estimation + planning + certification, on the public scenarios, with the
+// solver iterations beside the times so the cost per iteration shows.
+//   build/tests/bench/vsplan_planning_bench --benchmark_repetitions=5
+//       --benchmark_report_aggregates_only=true
+// Results and the command that produced them: tests/bench/RESULTS.md.
+
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "vsplan/api/json_error.h"
+#include "vsplan/api/plan_conversion.h"
+#include "vsplan/api/scenario_codec.h"
+#include "vsplan/core/plan_pipeline.h"
+#include "vsplan/core/planner.h"
+
+namespace vsplan {
+namespace {
+
+struct Input {
+  EstimationProblem problem;
+  PlanConstraints constraints;
+  PlannerOptions options;
+};
+
+Input LoadScenario(const std::string& name, PlannerMethod method) {
+  std::ifstream file(std::string(VSPLAN_SCENARIO_DIR) + "/" + name + ".json");
+  std::stringstream text;
+  text << file.rdbuf();
+  const api::ApiResult<api::Scenario> scenario = api::ParseScenario(text.str());
+  const api::PlanRequest request = api::RenderPlanRequest(scenario.value()).value();
+  Input input{request.problem, api::ToPlanConstraints(request.constraints), api::ToPlannerOptions(request.planner)};
+  input.options.method = method;
+  if (method != PlannerMethod::kPbvs) input.options.rotation_degree = method == PlannerMethod::kSos ? 1 : 2;
+  input.options.translation_degree = 2;
+  return input;
+}
+
+void Report(benchmark::State& state, const Plan& plan) {
+  state.counters["solver_iterations"] = plan.solver.iterations;
+  state.counters["solves"] = plan.solver.solves;
+  state.counters["certified"] = plan.status == PlanStatus::kCertified;
+  state.counters["ms_per_iteration"] = plan.solver.iterations > 0 ? plan.planning_ms / plan.solver.iterations : 0.0;
+}
+
+void BM_PlanOnly(benchmark::State& state, const std::string& scenario, PlannerMethod method) {
+  const Input input = LoadScenario(scenario, method);
+  const RelativePoseEstimate estimate = EstimateRelativePose(input.problem).value();
+  const PlanningScene scene = MakePlanningScene(input.problem, estimate);
+  Plan last;
+  for (auto _ : state) {
+    Result<Plan> plan = PlanCameraMotion(scene, input.constraints, input.options);
+    if (!plan.ok()) {
+      state.SkipWithError(plan.error().message.c_str());
+      break;
+    }
+    last = std::move(plan).value();
+  }
+  Report(state, last);
+}
+
+void BM_EstimatePlanCertify(benchmark::State& state, const std::string& scenario, PlannerMethod method) {
+  const Input input = LoadScenario(scenario, method);
+  Plan last;
+  for (auto _ : state) {
+    Result<PlanningRun> run = EstimateAndPlan(input.problem, input.constraints, input.options);
+    if (!run.ok()) {
+      state.SkipWithError(run.error().message.c_str());
+      break;
+    }
+    last = std::move(run).value().plan;
+  }
+  Report(state, last);
+}
+
+void RegisterAll() {
+  struct Case {
+    const char* scenario;
+    PlannerMethod method;
+  };
+  for (const Case c :
+       {Case{"pinhole-dice-obstacle", PlannerMethod::kMaxMin}, Case{"pinhole-visibility", PlannerMethod::kMaxMin},
+        Case{"fisheye-rotation-obstacle", PlannerMethod::kMaxMin}, Case{"pinhole-dice-obstacle", PlannerMethod::kSos},
+        Case{"pinhole-visibility", PlannerMethod::kSos}, Case{"pbvs-wang-known-target", PlannerMethod::kPbvs}}) {
+    const std::string name = std::string(PlannerMethodName(c.method)) + "/" + c.scenario;
+    benchmark::RegisterBenchmark(("BM_PlanOnly/" + name).c_str(), BM_PlanOnly, c.scenario, c.method)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_EstimatePlanCertify/" + name).c_str(), BM_EstimatePlanCertify, c.scenario,
+                                 c.method)
+        ->Unit(benchmark::kMillisecond);
+  }
+}
+
+}  // namespace
+}  // namespace vsplan
+
+int main(int argc, char** argv) {
+  vsplan::RegisterAll();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
