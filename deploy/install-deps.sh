@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev coinor-libipopt-dev libopencv-dev libopencv-contrib-dev
   libcpp-httplib-dev nlohmann-json3-dev cyclonedds-dev cyclonedds-tools libsdp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev wrk
 )
 if [[ "${1:-}" == "--peer" ]]; then
   packages+=(libvisp-dev)

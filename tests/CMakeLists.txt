@@ -25,6 +25,9 @@ if(TARGET vsplan_api_tests)
   add_dependencies(vsplan_api_tests vsplan)
 endif()
 
+# The API contract: the real vsplan-server against api/openapi.yaml.
+add_subdirectory(contract)
+
 if(VSPLAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -11,7 +11,10 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "vsplan/api/json_error.h"
+#include "vsplan/api/plan_codec.h"
 #include "vsplan/api/plan_conversion.h"
 #include "vsplan/api/scenario_codec.h"
 #include "vsplan/core/plan_pipeline.h"
@@ -76,7 +79,28 @@ void BM_EstimatePlanCertify(benchmark::State& state, const std::string& scenario
   Report(state, last);
 }
 
+// What `vsplan plan` does in-process for a request, minus process start and
+// file I/O: estimation + planning + certification, then the plan encoded as
+// JSON text (101 samples). The baseline of the HTTP single-plan latency.
+void BM_PlanCommand(benchmark::State& state, const std::string& scenario) {
+  const Input input = LoadScenario(scenario, PlannerMethod::kMaxMin);
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    Result<PlanningRun> run = EstimateAndPlan(input.problem, input.constraints, input.options);
+    if (!run.ok()) {
+      state.SkipWithError(run.error().message.c_str());
+      break;
+    }
+    const std::string text = api::EncodePlan(run.value()).dump();
+    bytes = text.size();
+    benchmark::DoNotOptimize(text);
+  }
+  state.counters["plan_bytes"] = static_cast<double>(bytes);
+}
+
 void RegisterAll() {
+  benchmark::RegisterBenchmark("BM_PlanCommand/maxmin/pinhole-dice-obstacle", BM_PlanCommand, "pinhole-dice-obstacle")
+      ->Unit(benchmark::kMillisecond);
   struct Case {
     const char* scenario;
     PlannerMethod method;

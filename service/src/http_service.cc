@@ -1,0 +1,295 @@
+// Eigen (through the api headers) before httplib.h: httplib pulls in
+// <resolv.h>, whose _res macro breaks Eigen's product kernels.
+#include "vsplan/api/json_error.h"
+#include "vsplan/api/plan_plot.h"
+#include "vsplan/api/request_codec.h"
+// clang-format off
+#include "http_service.h"
+// clang-format on
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "problem.h"
+
+namespace vsplan::service {
+
+namespace {
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kPlanIdPattern = "[0-9a-f]{32}";
+
+// What the request log and the metrics need to know about the request this
+// thread is serving (cpp-httplib serves a request on one thread).
+struct RequestContext {
+  Clock::time_point start;
+  std::string plan_id;
+  std::string code;
+};
+thread_local RequestContext context;
+
+void Fail(httplib::Response& response, const Problem& problem) {
+  context.code = problem.code;
+  WriteProblem(response, problem);
+}
+
+// Route templates for metrics and logs.
+std::string RouteOf(const std::string& path) {
+  static const std::regex plan(std::string("^/v1/plans/") + kPlanIdPattern + "$");
+  static const std::regex plot(std::string("^/v1/plans/[^/]+/plot\\.svg$"));
+  static const std::regex any_plan("^/v1/plans/[^/]+$");
+  if (path == "/v1/plans" || path == "/healthz" || path == "/readyz" || path == "/metrics" || path == "/openapi.yaml")
+    return path;
+  if (std::regex_match(path, plot)) return "/v1/plans/{id}/plot.svg";
+  if (std::regex_match(path, plan) || std::regex_match(path, any_plan)) return "/v1/plans/{id}";
+  return "other";
+}
+
+bool IsJsonContentType(const std::string& content_type) {
+  const std::string media = content_type.substr(0, content_type.find(';'));
+  return media == "application/json";
+}
+
+// Core's planning-option and constraint messages start with the field's name
+// ("image_margin_px must ...", "obstacles[2] needs ..."): point at it.
+std::string FieldOfCoreMessage(const std::string& object, const std::string& message) {
+  static const std::regex name("^([a-z_]+)(?:\\[([0-9]+)\\])?");
+  std::smatch match;
+  if (!std::regex_search(message, match, name)) return object;
+  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on a + "/" + b here.
+  std::string pointer = object;
+  pointer.append("/").append(match[1].str());
+  if (match[2].matched) pointer.append("/").append(match[2].str());
+  return pointer;
+}
+
+// A 400 about one field, with the `errors` list every 400 of POST /v1/plans has.
+Problem FieldProblem(const std::string& code, const std::string& message, const std::string& field) {
+  return {
+      400, code, message, field, {{"errors", json::array({{{"code", code}, {"field", field}, {"message", message}}})}}};
+}
+
+Problem ProblemOfWorkerError(const std::string& code, const std::string& message) {
+  if (code == "invalid_constraint") return FieldProblem(code, message, FieldOfCoreMessage("/constraints", message));
+  if (code == "invalid_planner_options") return FieldProblem(code, message, FieldOfCoreMessage("/planner", message));
+  if (code == "internal_error") return {500, code, message, ""};
+  return {422, code, message, ""};
+}
+
+Problem ProblemOfDecodeErrors(const std::vector<api::ApiError>& errors) {
+  json list = json::array();
+  for (const api::ApiError& e : errors)
+    list.push_back({{"code", e.code}, {"field", e.pointer}, {"message", e.message}});
+  const api::ApiError& first = errors.front();
+  return {400, first.code, first.message, first.pointer, {{"errors", std::move(list)}}};
+}
+
+void AddMethodNotAllowed(httplib::Server& server, const std::string& pattern, const std::string& allow) {
+  const auto handler = [allow](const httplib::Request& request, httplib::Response& response) {
+    response.set_header("Allow", allow);
+    Fail(response,
+         {405, "method_not_allowed", request.method + " is not allowed on " + request.path + "; use " + allow, ""});
+  };
+  if (allow != "GET") server.Get(pattern, handler);
+  if (allow != "POST") server.Post(pattern, handler);
+  server.Put(pattern, handler);
+  server.Delete(pattern, handler);
+  server.Patch(pattern, handler);
+}
+
+std::string IsoTimeNow() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+}  // namespace
+
+HttpService::HttpService(const ServerOptions& options, WorkerPool& pool, PlanStore& store, Metrics& metrics)
+    : options_(options), pool_(pool), store_(store), metrics_(metrics) {}
+
+void HttpService::Register(httplib::Server& server) {
+  server.set_tcp_nodelay(true);  // without it keep-alive requests take 27-90 ms (guide/dependencies.md §3.4)
+  server.set_payload_max_length(options_.max_body_bytes);
+  server.set_keep_alive_max_count(1000);
+  const int threads = options_.threads;
+  server.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+  server.set_pre_routing_handler([](const httplib::Request&, httplib::Response&) {
+    context = RequestContext{Clock::now(), "", ""};
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+  const std::string plan_path = std::string("/v1/plans/(") + kPlanIdPattern + ")";
+  server.Post("/v1/plans", [this](const auto& q, auto& r) { PostPlan(q, r); });
+  server.Get(plan_path, [this](const auto& q, auto& r) { GetPlan(q, r); });
+  server.Get("/v1/plans/([^/]+)/plot\\.svg", [this](const auto& q, auto& r) { GetPlot(q, r); });
+  server.Get("/v1/plans/([^/]+)", [](const httplib::Request& request, httplib::Response& response) {
+    Fail(response, {404, "plan_not_found", "no plan has id " + request.matches[1].str(), ""});
+  });
+  server.Get("/healthz", [](const auto&, auto& r) { r.set_content(R"({"status":"ok"})", "application/json"); });
+  server.Get("/readyz", [this](const auto& q, auto& r) { GetReady(q, r); });
+  server.Get("/metrics", [this](const auto& q, auto& r) { GetMetrics(q, r); });
+  server.Get("/openapi.yaml", [](const auto&, auto& r) { r.set_content(kOpenApiYaml, "application/yaml"); });
+  AddMethodNotAllowed(server, "/v1/plans", "POST");
+  for (const char* path :
+       {"/v1/plans/([^/]+)", "/v1/plans/([^/]+)/plot\\.svg", "/healthz", "/readyz", "/metrics", "/openapi.yaml"})
+    AddMethodNotAllowed(server, path, "GET");
+  server.set_error_handler([](const httplib::Request& request, httplib::Response& response) {
+    if (!response.body.empty()) return;
+    if (response.status == 404) {
+      Fail(response, {404, "not_found", "no route " + request.method + " " + request.path, ""});
+    } else if (response.status == 413) {
+      Fail(response, {413, "payload_too_large", "the request body is larger than the server accepts", ""});
+    } else if (response.status == 414) {
+      Fail(response, {414, "uri_too_long", "the request line is longer than the server accepts", ""});
+    } else if (response.status >= 400) {
+      Fail(response, {response.status, response.status >= 500 ? "internal_error" : "bad_request",
+                      "the request could not be processed as HTTP", ""});
+    }
+  });
+  server.set_exception_handler([](const httplib::Request&, httplib::Response& response, std::exception_ptr) {
+    Fail(response, {500, "internal_error", "an unexpected error occurred while serving the request", ""});
+  });
+  server.set_logger([this](const httplib::Request& q, const httplib::Response& r) { Log(q, r); });
+}
+
+void HttpService::PostPlan(const httplib::Request& request, httplib::Response& response) {
+  if (!IsJsonContentType(request.get_header_value("Content-Type"))) {
+    Fail(response, {415, "unsupported_media_type",
+                    "the body must be application/json, got \"" + request.get_header_value("Content-Type") + "\"", ""});
+    return;
+  }
+  const api::ApiResult<api::PlanRequest> decoded = api::ParsePlanRequest(request.body);
+  if (!decoded.ok()) {
+    Fail(response, ProblemOfDecodeErrors(decoded.errors()));
+    return;
+  }
+  const Clock::time_point deadline =
+      context.start + std::chrono::microseconds(static_cast<long long>(options_.request_timeout_ms * 1000.0));
+  const double budget_ms = std::chrono::duration<double, std::milli>(deadline - Clock::now()).count();
+  std::string answer;
+  const std::string frame = std::to_string(budget_ms) + "\n" + request.body;
+  switch (pool_.Call(frame, deadline, &answer)) {
+    case WorkerPool::Outcome::kAnswered:
+      AnswerWorker(answer, response);
+      return;
+    case WorkerPool::Outcome::kTimeout:
+      Fail(response, {503, "deadline_exceeded",
+                      "the plan took longer than the request timeout of " +
+                          std::to_string(static_cast<long long>(options_.request_timeout_ms)) + " ms",
+                      ""});
+      return;
+    case WorkerPool::Outcome::kCrashed:
+      Fail(response, {500, "solver_crashed", "the planning worker died on this request; it has been replaced", ""});
+      return;
+    case WorkerPool::Outcome::kNoWorkers:
+      Fail(response, {503, "not_ready", "the server has no planning workers", ""});
+      return;
+  }
+}
+
+void HttpService::AnswerWorker(const std::string& answer, httplib::Response& response) {
+  const std::size_t newline = answer.find('\n');
+  const json header = json::parse(answer.substr(0, newline), nullptr, false);
+  if (newline == std::string::npos || header.is_discarded() || !header.is_object()) {
+    Fail(response, {500, "internal_error", "the planning worker sent an unreadable answer", ""});
+    return;
+  }
+  if (!header.value("ok", false)) {
+    Fail(response, ProblemOfWorkerError(header.value("code", "internal_error"), header.value("message", "")));
+    return;
+  }
+  metrics_.RecordPlan(header.value("status", ""), header.value("method", ""), header.value("planning_ms", 0.0) / 1000.0);
+  if (!header.value("certified", false)) {
+    const std::string status = header.value("status", "infeasible");
+    // "status" is the problem's HTTP status (RFC 9457); the plan's is "plan_status".
+    json extra = {{"plan_status", status}, {"method", header.value("method", "")}};
+    if (header.contains("margins")) extra["margins"] = header["margins"];
+    extra["binding"] = header.value("binding", json(nullptr));
+    Fail(response, {422, status, "a plan was computed but not certified: " + status, "", std::move(extra)});
+    return;
+  }
+  // The plan text is an object, "{...}": the id goes in as its first member.
+  const std::string_view plan = std::string_view(answer).substr(newline + 1);
+  if (plan.size() < 2 || plan.front() != '{') {
+    Fail(response, {500, "internal_error", "the planning worker sent an unreadable plan", ""});
+    return;
+  }
+  const auto [id, body] = store_.Insert([&](const std::string& new_id) {
+    std::string body = "{\"id\":\"" + new_id + "\"";
+    if (plan.size() > 2) body += ",";
+    body.append(plan.substr(1));
+    return body;
+  });
+  context.plan_id = id;
+  response.status = 201;
+  response.set_header("Location", "/v1/plans/" + id);
+  response.set_content(*body, "application/json");
+}
+
+void HttpService::GetPlan(const httplib::Request& request, httplib::Response& response) {
+  const std::string id = request.matches[1].str();
+  context.plan_id = id;
+  const std::shared_ptr<const std::string> plan = store_.Find(id);
+  if (!plan) {
+    Fail(response, {404, "plan_not_found", "no plan has id " + id + " (unknown, or dropped from the store)", ""});
+    return;
+  }
+  response.set_content(*plan, "application/json");
+}
+
+void HttpService::GetPlot(const httplib::Request& request, httplib::Response& response) {
+  const std::string id = request.matches[1].str();
+  context.plan_id = id;
+  const std::string view_name = request.has_param("view") ? request.get_param_value("view") : "both";
+  const std::optional<api::PlotView> view = api::ParsePlotView(view_name);
+  if (!view) {
+    Fail(response, {400, "invalid_parameter", "view must be image, path or both, got \"" + view_name + "\"", "/view"});
+    return;
+  }
+  const std::shared_ptr<const std::string> plan = store_.Find(id);
+  if (!plan) {
+    Fail(response, {404, "plan_not_found", "no plan has id " + id + " (unknown, or dropped from the store)", ""});
+    return;
+  }
+  response.set_content(api::RenderPlanSvg(json::parse(*plan), *view), "image/svg+xml");
+}
+
+void HttpService::GetReady(const httplib::Request&, httplib::Response& response) {
+  const int workers = pool_.size();
+  const json body = {
+      {"status", workers > 0 ? "ready" : "not_ready"}, {"workers", workers}, {"idle_workers", pool_.idle()}};
+  response.status = workers > 0 ? 200 : 503;
+  response.set_content(body.dump(), "application/json");
+}
+
+void HttpService::GetMetrics(const httplib::Request&, httplib::Response& response) {
+  Gauges gauges;
+  gauges.plan_store_size = store_.size();
+  gauges.plan_store_capacity = store_.capacity();
+  gauges.workers = pool_.size();
+  gauges.idle_workers = pool_.idle();
+  gauges.worker_crashes = pool_.crashes();
+  gauges.worker_restarts = pool_.restarts();
+  response.set_content(metrics_.Render(gauges), "text/plain; version=0.0.4");
+}
+
+void HttpService::Log(const httplib::Request& request, const httplib::Response& response) {
+  const double seconds = std::chrono::duration<double>(Clock::now() - context.start).count();
+  const std::string route = RouteOf(request.path);
+  metrics_.RecordRequest(route, request.method, response.status, seconds);
+  json line = {{"time", IsoTimeNow()}, {"method", request.method},  {"path", request.path},
+               {"route", route},       {"status", response.status}, {"duration_ms", seconds * 1000.0}};
+  if (!context.plan_id.empty()) line["plan_id"] = context.plan_id;
+  if (!context.code.empty()) line["code"] = context.code;
+  std::fprintf(stderr, "%s\n", line.dump(-1, ' ', false, json::error_handler_t::replace).c_str());
+}
+
+}  // namespace vsplan::service

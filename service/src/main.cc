@@ -1,0 +1,86 @@
+// vsplan-server: the HTTP/JSON planning service (issue 4). Starts the
+// planning worker processes, serves the v1 routes (http_service.h) and stops
+// cleanly on SIGTERM or SIGINT: requests in flight finish, then the workers
+// are closed and the process exits 0. Run as `vsplan-server --worker-fd=N`
+// it is a planning worker (planning_worker.h), which the server starts itself.
+
+#include <httplib.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <climits>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <thread>
+
+#include "http_service.h"
+#include "planning_worker.h"
+#include "server_options.h"
+
+namespace {
+
+using namespace vsplan::service;
+
+std::string SelfExecutable() {
+  char path[PATH_MAX];
+  const ssize_t length = ::readlink("/proc/self/exe", path, sizeof path - 1);
+  if (length <= 0) return "/proc/self/exe";
+  path[length] = '\0';
+  return path;
+}
+
+sigset_t TerminationSignals() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  return signals;
+}
+
+int Serve(const ServerOptions& options) {
+  ::signal(SIGPIPE, SIG_IGN);
+  // Every thread inherits the blocked set; one thread takes the signals.
+  const sigset_t signals = TerminationSignals();
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  WorkerPool pool(SelfExecutable(), options.workers);
+  PlanStore store(options.plan_store_size);
+  Metrics metrics;
+  httplib::Server server;
+  HttpService service(options, pool, store, metrics);
+  service.Register(server);
+  const int port = options.port == 0 ? server.bind_to_any_port(options.host) : options.port;
+  if (port <= 0 || (options.port != 0 && !server.bind_to_port(options.host, port))) {
+    std::fprintf(stderr, "vsplan-server: cannot listen on %s:%d\n", options.host.c_str(), options.port);
+    pool.Shutdown();
+    return 1;
+  }
+  std::printf("{\"listening\": \"http://%s:%d\"}\n", options.host.c_str(), port);
+  std::fflush(stdout);
+  std::thread stopper([&] {
+    int signal = 0;
+    sigwait(&signals, &signal);
+    server.stop();  // requests in flight finish; listen_after_bind returns
+  });
+  server.listen_after_bind();
+  ::kill(::getpid(), SIGTERM);  // wakes the stopper if listening ended otherwise
+  stopper.join();
+  pool.Shutdown();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc == 2 && std::strncmp(argv[1], "--worker-fd=", 12) == 0) return RunPlanningWorker(std::atoi(argv[1] + 12));
+  const ParsedOptions parsed = ParseServerOptions(argc, argv);
+  if (parsed.help) {
+    std::fputs(kServerUsage, stdout);
+    return 0;
+  }
+  if (!parsed.options) {
+    std::fprintf(stderr, "vsplan-server: %s\n\n%s", parsed.message.c_str(), kServerUsage);
+    return 2;
+  }
+  return Serve(*parsed.options);
+}

@@ -1,0 +1,92 @@
+#include "metrics.h"
+
+#include <cstdio>
+
+namespace vsplan::service {
+
+namespace {
+
+std::string Number(double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+// A bucket bound as Prometheus clients write it: 0.0025, not 0.0025000000000000001.
+std::string Label(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+}  // namespace
+
+void Metrics::Histogram::Observe(double seconds) {
+  for (std::size_t i = 0; i < kBuckets.size(); ++i) counts[i] += seconds <= kBuckets[i];
+  ++count;
+  sum += seconds;
+}
+
+void Metrics::RecordRequest(const std::string& route, const std::string& method, int status, double seconds) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  ++requests_[{route, method, status}];
+  latency_by_route_[route].Observe(seconds);
+}
+
+void Metrics::RecordPlan(const std::string& status, const std::string& method, double planning_seconds) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  ++plans_[{status, method}];
+  solver_by_method_[method].Observe(planning_seconds);
+}
+
+void Metrics::RenderHistogram(std::string* out, const std::string& name, const std::string& labels,
+                              const Histogram& histogram) {
+  const std::string prefix = labels.empty() ? "" : labels + ",";
+  for (std::size_t i = 0; i < kBuckets.size(); ++i)
+    *out +=
+        name + "_bucket{" + prefix + "le=\"" + Label(kBuckets[i]) + "\"} " + std::to_string(histogram.counts[i]) + "\n";
+  *out += name + "_bucket{" + prefix + "le=\"+Inf\"} " + std::to_string(histogram.count) + "\n";
+  *out += name + "_sum{" + labels + "} " + Number(histogram.sum) + "\n";
+  *out += name + "_count{" + labels + "} " + std::to_string(histogram.count) + "\n";
+}
+
+std::string Metrics::Render(const Gauges& gauges) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  std::string out;
+  out += "# HELP vsplan_http_requests_total HTTP requests by route template, method and status.\n";
+  out += "# TYPE vsplan_http_requests_total counter\n";
+  for (const auto& [key, count] : requests_) {
+    const auto& [route, method, status] = key;
+    out += "vsplan_http_requests_total{route=\"" + route + "\",method=\"" + method + "\",status=\"" +
+           std::to_string(status) + "\"} " + std::to_string(count) + "\n";
+  }
+  out += "# HELP vsplan_http_request_duration_seconds Request latency by route template.\n";
+  out += "# TYPE vsplan_http_request_duration_seconds histogram\n";
+  for (const auto& [route, histogram] : latency_by_route_)
+    RenderHistogram(&out, "vsplan_http_request_duration_seconds", "route=\"" + route + "\"", histogram);
+  out += "# HELP vsplan_plans_total Plans computed, by plan status and planner method.\n";
+  out += "# TYPE vsplan_plans_total counter\n";
+  for (const auto& [key, count] : plans_)
+    out += "vsplan_plans_total{status=\"" + key.first + "\",method=\"" + key.second + "\"} " + std::to_string(count) +
+           "\n";
+  out += "# HELP vsplan_planning_duration_seconds Planner time (solver and certification) by method.\n";
+  out += "# TYPE vsplan_planning_duration_seconds histogram\n";
+  for (const auto& [method, histogram] : solver_by_method_)
+    RenderHistogram(&out, "vsplan_planning_duration_seconds", "method=\"" + method + "\"", histogram);
+  const auto gauge = [&](const char* name, const char* help, const std::string& value, const char* type = "gauge") {
+    out +=
+        std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " " + type + "\n" + name + " " + value + "\n";
+  };
+  gauge("vsplan_plan_store_size", "Plans held in the store.", std::to_string(gauges.plan_store_size));
+  gauge("vsplan_plan_store_capacity", "Plans the store holds before dropping the least recently used.",
+        std::to_string(gauges.plan_store_capacity));
+  gauge("vsplan_workers", "Planning worker processes alive.", std::to_string(gauges.workers));
+  gauge("vsplan_idle_workers", "Planning worker processes waiting for a request.", std::to_string(gauges.idle_workers));
+  gauge("vsplan_worker_crashes_total", "Planning workers that died on a request (answered 500 solver_crashed).",
+        std::to_string(gauges.worker_crashes), "counter");
+  gauge("vsplan_worker_restarts_total", "Planning workers replaced (crashed or killed at a deadline).",
+        std::to_string(gauges.worker_restarts), "counter");
+  return out;
+}
+
+}  // namespace vsplan::service

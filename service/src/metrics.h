@@ -1,0 +1,49 @@
+#pragma once
+// The server's Prometheus metrics (text format 0.0.4): requests by route,
+// method and status, request latency and solver time histograms, plans by
+// status and method, worker crashes, deadline overruns, and gauges given at
+// render time (plan store size, workers). Thread-safe.
+
+#include <array>
+#include <map>
+#include <mutex>
+#include <string>
+#include <tuple>
+
+namespace vsplan::service {
+
+struct Gauges {
+  std::size_t plan_store_size = 0;
+  std::size_t plan_store_capacity = 0;
+  int workers = 0;
+  int idle_workers = 0;
+  long long worker_crashes = 0;
+  long long worker_restarts = 0;
+};
+
+class Metrics {
+ public:
+  void RecordRequest(const std::string& route, const std::string& method, int status, double seconds);
+  void RecordPlan(const std::string& status, const std::string& method, double planning_seconds);
+  std::string Render(const Gauges& gauges) const;
+
+ private:
+  static constexpr std::array<double, 12> kBuckets = {0.001, 0.0025, 0.005, 0.01, 0.025, 0.05,
+                                                      0.1,   0.25,   0.5,   1.0,  2.5,   10.0};
+  struct Histogram {
+    std::array<long long, kBuckets.size()> counts{};
+    long long count = 0;
+    double sum = 0.0;
+    void Observe(double seconds);
+  };
+  static void RenderHistogram(std::string* out, const std::string& name, const std::string& labels,
+                              const Histogram& histogram);
+
+  mutable std::mutex mutex_;
+  std::map<std::tuple<std::string, std::string, int>, long long> requests_;
+  std::map<std::string, Histogram> latency_by_route_;
+  std::map<std::pair<std::string, std::string>, long long> plans_;
+  std::map<std::string, Histogram> solver_by_method_;
+};
+
+}  // namespace vsplan::service

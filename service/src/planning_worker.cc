@@ -1,0 +1,69 @@
+#include "planning_worker.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "frame_io.h"
+#include "vsplan/api/json_error.h"
+#include "vsplan/api/plan_codec.h"
+#include "vsplan/api/plan_conversion.h"
+#include "vsplan/api/request_codec.h"
+#include "vsplan/core/plan_pipeline.h"
+
+namespace vsplan::service {
+
+namespace {
+
+using nlohmann::json;
+
+std::string Failure(std::string_view code, const std::string& message) {
+  return json{{"ok", false}, {"code", code}, {"message", message}}.dump(-1, ' ', false, json::error_handler_t::replace) +
+         "\n";
+}
+
+void MaybeInjectCrash(PlannerMethod method) {
+  const char* crash_on = std::getenv("VSPLAN_WORKER_CRASH_ON_METHOD");
+  if (crash_on != nullptr && PlannerMethodName(method) == crash_on) std::abort();
+}
+
+}  // namespace
+
+std::string AnswerPlanRequest(const std::string& request_frame) {
+  const std::size_t newline = request_frame.find('\n');
+  if (newline == std::string::npos) return Failure("internal_error", "malformed worker frame");
+  const double budget_ms = std::strtod(request_frame.substr(0, newline).c_str(), nullptr);
+  const api::ApiResult<api::PlanRequest> request =
+      api::ParsePlanRequest(std::string_view(request_frame).substr(newline + 1));
+  if (!request.ok()) return Failure(request.errors().front().code, request.errors().front().message);
+  PlannerOptions options = api::ToPlannerOptions(request.value().planner);
+  if (budget_ms > 0.0) options.time_limit_ms = std::min(options.time_limit_ms, std::max(1.0, budget_ms));
+  MaybeInjectCrash(options.method);
+  const Result<PlanningRun> run =
+      EstimateAndPlan(request.value().problem, api::ToPlanConstraints(request.value().constraints), options);
+  if (!run.ok()) return Failure(ErrorCodeName(run.error().code), run.error().message);
+  const Plan& plan = run.value().plan;
+  json encoded = api::EncodePlan(run.value());
+  json header = {{"ok", true},
+                 {"status", PlanStatusName(plan.status)},
+                 {"certified", plan.status == PlanStatus::kCertified},
+                 {"method", PlannerMethodName(plan.method)},
+                 {"planning_ms", plan.planning_ms},
+                 {"binding", encoded["certificate"]["binding"]}};
+  if (encoded.contains("margins")) header["margins"] = encoded["margins"];
+  constexpr auto kReplace = json::error_handler_t::replace;
+  return header.dump(-1, ' ', false, kReplace) + "\n" + encoded.dump(-1, ' ', false, kReplace);
+}
+
+int RunPlanningWorker(int fd) {
+  std::string request;
+  while (ReadFrame(fd, &request) == FrameStatus::kOk) {
+    if (WriteFrame(fd, AnswerPlanRequest(request)) != FrameStatus::kOk) break;
+  }
+  ::close(fd);
+  return 0;
+}
+
+}  // namespace vsplan::service

@@ -1,0 +1,26 @@
+#pragma once
+// Errors as application/problem+json (RFC 9457): type, title, status,
+// detail, plus vsplan's stable `code` and, when there is one, `field` (a JSON
+// Pointer into the request) and `errors` (every violation found).
+
+#include <httplib.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace vsplan::service {
+
+struct Problem {
+  int status = 400;
+  std::string code;
+  std::string detail;
+  std::string field;                                // "" when the problem is not about one field
+  nlohmann::json extra = nlohmann::json::object();  // more members (errors, margins, ...)
+};
+
+inline constexpr const char* kProblemContentType = "application/problem+json";
+
+nlohmann::json ProblemBody(const Problem& problem);
+void WriteProblem(httplib::Response& response, const Problem& problem);
+
+}  // namespace vsplan::service

@@ -1,0 +1,36 @@
+#pragma once
+// vsplan-server's settings from flags and environment variables (flags win):
+//   --host / VSPLAN_HOST                       default 127.0.0.1
+//   --port / VSPLAN_PORT                       default 8080; 0 picks a free port (printed)
+//   --threads / VSPLAN_THREADS                 HTTP threads, default: the number of cores
+//   --workers / VSPLAN_WORKERS                 planning worker processes, default: the number of cores
+//   --max-body-bytes / VSPLAN_MAX_BODY_BYTES   default 1 MiB
+//   --plan-store-size / VSPLAN_PLAN_STORE_SIZE default 1000 plans (least recently used dropped)
+//   --request-timeout-ms / VSPLAN_REQUEST_TIMEOUT_MS  default 10000
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+namespace vsplan::service {
+
+struct ServerOptions {
+  std::string host = "127.0.0.1";
+  int port = 8080;
+  int threads = 1;
+  int workers = 1;
+  std::size_t max_body_bytes = 1 << 20;
+  std::size_t plan_store_size = 1000;
+  double request_timeout_ms = 10000.0;
+};
+
+struct ParsedOptions {
+  std::optional<ServerOptions> options;  // nullopt: print `message` and exit 2
+  std::string message;
+  bool help = false;
+};
+
+ParsedOptions ParseServerOptions(int argc, char** argv);
+extern const char* const kServerUsage;
+
+}  // namespace vsplan::service

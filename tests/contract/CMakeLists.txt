@@ -1,0 +1,37 @@
+# Contract tests (issue 4 §2): tests/contract/contract_test.py starts the real
+# vsplan-server and checks every route's responses against api/openapi.yaml.
+# They need Python 3 with PyYAML, jsonschema, referencing and
+# openapi-spec-validator (the image's Python has them; Debian's
+# /usr/bin/python3 may not, so the python3 on PATH is preferred).
+if(NOT TARGET vsplan-server OR NOT TARGET vsplan)
+  message(STATUS "contract tests: vsplan-server or vsplan is not a target here; test 'contract' not registered")
+  return()
+endif()
+
+set(Python3_FIND_UNVERSIONED_NAMES FIRST)
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  message(WARNING "contract tests: no Python 3 interpreter; test 'contract' not registered")
+  return()
+endif()
+
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -c "import yaml, jsonschema, referencing, openapi_spec_validator"
+  RESULT_VARIABLE vsplan_contract_modules
+  OUTPUT_QUIET ERROR_QUIET)
+if(NOT vsplan_contract_modules EQUAL 0)
+  # Registered anyway: a contract that cannot be checked is a failure to see,
+  # not a test to drop silently.
+  message(WARNING "contract tests: ${Python3_EXECUTABLE} lacks PyYAML, jsonschema, referencing or "
+                  "openapi-spec-validator; test 'contract' will fail until they are installed")
+endif()
+
+add_test(NAME contract
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/contract_test.py
+          --server $<TARGET_FILE:vsplan-server>
+          --cli $<TARGET_FILE:vsplan>
+          --spec ${PROJECT_SOURCE_DIR}/api/openapi.yaml
+          --scenarios ${PROJECT_SOURCE_DIR}/tests/data/scenarios
+          --source-root ${PROJECT_SOURCE_DIR})
+# The checks start five servers in turn and plan about 40 requests.
+set_tests_properties(contract PROPERTIES TIMEOUT 900 LABELS "contract")
