@@ -526,6 +526,20 @@ def cli_plan(cli, body):
     return status, (json.loads(out) if out.strip() else None)
 
 
+def cli_plan_remote(cli, body, url):
+    """(exit status, stdout JSON or None, stderr JSON or None) of `vsplan plan --server url`."""
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as file:
+        json.dump(body, file)
+        path = file.name
+    try:
+        status, out, err = run_cli(cli, "plan", path, "--server", url)
+    finally:
+        os.unlink(path)
+    def parse(data):
+        return json.loads(data) if data.strip() else None
+    return status, parse(out), parse(err)
+
+
 def grid_correspondences(count, width, height):
     """`count` distinct correspondences inside a width x height image, integers."""
     columns = max(1, int((count * width / height) ** 0.5) + 1)
@@ -768,6 +782,8 @@ class ContractSuite:
             ("a malformed request line is 400 bad_request", self.malformed_http),
             ("a request target of 9000 bytes is 414 uri_too_long", self.long_uri),
             ("GET /metrics is 200 text/plain; version=0.0.4 with the spec's families", self.metrics),
+            ("`vsplan plan --server`: the server's plan (exit 0), 3 for scale_required, 5 for infeasible, "
+             "6 when no server listens", self.cli_remote),
         ]
         return steps
 
@@ -923,6 +939,34 @@ class ContractSuite:
 
     def no_content_type(self, server):
         self.post(server, self.dice(), 415, "unsupported_media_type", content_type=None)
+
+    def cli_remote(self, server):
+        url = "http://%s:%d" % server.base
+        body = self.dice()
+        server.requests_sent += 3  # the three CLI posts below reach this server's log
+        status, plan, _ = cli_plan_remote(self.arguments.cli, body, url)
+        require(status == 0 and plan is not None and "id" in plan, "--server on dice exited %d" % status)
+        self.check(server.request("GET", "/v1/plans/" + plan["id"]), "GET", "/v1/plans/{id}", 200)
+        _, local = cli_plan(self.arguments.cli, body)
+        served = {k: v for k, v in plan.items() if k not in ("id", "timings_ms")}
+        local = {k: v for k, v in local.items() if k != "timings_ms"}
+        require(served == local, "--server output differs from in-process at %s" % first_difference(served, local))
+        unscaled = self.dice()
+        del unscaled["scale"]
+        status, _, problem = cli_plan_remote(self.arguments.cli, unscaled, url)
+        require(status == 3 and problem and problem["code"] == "scale_required",
+                "--server without scale exited %d with %r" % (status, problem))
+        infeasible = self.dice()
+        infeasible["constraints"]["image_margin_px"] = 200
+        status, _, problem = cli_plan_remote(self.arguments.cli, infeasible, url)
+        require(status == 5 and problem and problem["code"] == "infeasible",
+                "--server on an infeasible margin exited %d with %r" % (status, problem))
+        with socket.socket() as unused:  # a port nobody listens on
+            unused.bind(("127.0.0.1", 0))
+            port = unused.getsockname()[1]
+        status, _, problem = cli_plan_remote(self.arguments.cli, body, "http://127.0.0.1:%d" % port)
+        require(status == 6 and problem and problem["code"] == "server_unreachable",
+                "--server with no server exited %d with %r" % (status, problem))
 
     def scale_required(self, server):
         body = self.dice()
