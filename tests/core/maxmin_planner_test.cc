@@ -162,6 +162,36 @@ TEST(MaxMinPlanner, ErrorPathsHaveTheirCodes) {
   EXPECT_EQ(TryRun(scene, {}, high).error().code, ErrorCode::kInvalidPlannerOptions);
 }
 
+// A pure rotation (Chaumette's conundrum: 170 degrees about the optical
+// axis) is planned from bearings with the translation held at zero; what
+// needs metric depth is refused.
+TEST(MaxMinPlanner, PlansAPureRotationFromBearingsAndRefusesMetricConstraints) {
+  SyntheticScene scene = LookAtScene();
+  scene.R_initial_desired = ExpSO3(Eigen::Vector3d(0.0, 0.0, 170.0 * M_PI / 180.0));
+  scene.t_initial_desired_m.setZero();
+  scene.camera_distance_m.reset();
+  const PlanningRun run = RunPlanner(scene, WithImageMargin(10.0), PlannerOptions{});
+  ASSERT_TRUE(run.scene.bearing_only);
+  EXPECT_EQ(run.plan.status, PlanStatus::kCertified);
+  ASSERT_TRUE(run.plan.path.has_value());
+  EXPECT_EQ(run.plan.path->translation_degree(), 1);
+  for (int i = 0; i <= 100; ++i) EXPECT_EQ(run.plan.path->t_initial_camera(i / 100.0).norm(), 0.0);
+  // The true points, all along the planned rotation, stay in the image.
+  const UnifiedCamera camera(scene.camera_true);
+  for (int i = 0; i <= 1000; ++i) {
+    for (const Eigen::Vector3d& h : scene.points_initial_m) {
+      const Eigen::Vector2d p = *camera.Project(run.plan.path->R_initial_camera(i / 1000.0).transpose() * h);
+      EXPECT_TRUE(p.x() >= 10.0 - 0.5 && p.x() <= 629.5 && p.y() >= 9.5 && p.y() <= 469.5) << p.transpose();
+    }
+  }
+  PlanConstraints with_obstacle = WithImageMargin(10.0);
+  with_obstacle.obstacles = {Obstacle{Eigen::Vector3d(0.1, 0, 0.2), 0.05}};
+  const Result<PlanningRun> refused = TryRun(scene, with_obstacle, {});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().code, ErrorCode::kScaleRequired);
+  EXPECT_NE(refused.error().message.find("pure rotation"), std::string::npos);
+}
+
 TEST(MaxMinPlanner, IsDeterministicAndSafeToCallFromSeveralThreads) {
   const SyntheticScene scene = LookAtScene();
   PlanConstraints constraints = WithImageMargin(5.0);
