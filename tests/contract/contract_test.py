@@ -1115,6 +1115,22 @@ class ContractSuite:
         return [("POST 10^5 correspondences is 400 out_of_range at /correspondences", huge),
                 ("with --plan-store-size 1 the older plan is dropped (404), the newer kept", eviction)]
 
+    def drain_steps(self):
+        def sigterm_during_post(server):
+            self.wait_ready(server)
+            # A slow plan (fisheye, degrees 3): ~50 ms in the worker.
+            body = copy.deepcopy(self.requests["fisheye-rotation-obstacle"])
+            body["planner"].update({"rotation_degree": 3, "translation_degree": 3})
+            answers = []
+            thread = threading.Thread(target=lambda: answers.append(server.request("POST", "/v1/plans", compact(body))))
+            thread.start()
+            time.sleep(0.015)  # the request is read and planning
+            server.process.send_signal(signal.SIGTERM)
+            thread.join(timeout=60)
+            require(answers, "no answer to the POST in flight at SIGTERM")
+            self.check(answers[0], "POST", "/v1/plans", 201)
+        return [("SIGTERM while a POST is planning: the POST is answered 201 before the exit", sigterm_during_post)]
+
     def run(self):
         if not self.results.run("vsplan synth renders every scenario", self.load_requests):
             return
@@ -1123,6 +1139,7 @@ class ContractSuite:
         self.run_server("server with VSPLAN_WORKER_CRASH_ON_METHOD=sos", [], {"VSPLAN_WORKER_CRASH_ON_METHOD": "sos"},
                         self.crash_steps())
         self.run_server("server --workers 0", ["--workers", "0"], {}, self.no_worker_steps())
+        self.run_server("server stopped during a POST", [], {}, self.drain_steps())
         self.run_server("server --max-body-bytes 32 MiB --plan-store-size 1",
                         ["--max-body-bytes", str(32 << 20), "--plan-store-size", "1"], {}, self.big_body_steps())
 
