@@ -388,10 +388,6 @@ PathMargin MinimumOverCandidates(const CameraPath& path, const PlanningScene& sc
   return best;
 }
 
-Polynomial NormSquared(const std::array<Polynomial, 4>& r) {
-  return r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
-}
-
 }  // namespace
 
 int CertificationDegree(const UnifiedCamera& camera, int rotation_degree, int translation_degree) {
@@ -410,7 +406,7 @@ std::vector<PathMargin> AtomMinima(const CameraPath& path, const PlanningScene& 
   int cached_feature = -1;
   FeaturePolynomials f;
   std::array<std::vector<double>, 2> axis_candidates;
-  const Polynomial norm_squared = NormSquared(path.EulerParameterPolynomials());
+  const Polynomial norm_squared = path.EulerParameterNormSquared();
   for (const ConstraintAtom& atom : atoms) {
     if (IsFeatureAtom(atom) && atom.index != cached_feature) {
       cached_feature = atom.index;

@@ -11,10 +11,6 @@ namespace {
 
 Polynomial Constant(double value) { return Polynomial(std::vector<double>{value}); }
 
-Polynomial NormSquared(const std::array<Polynomial, 4>& r) {
-  return r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
-}
-
 PathMargin Smaller(const PathMargin& a, const PathMargin& b) { return b.value < a.value ? b : a; }
 
 }  // namespace
@@ -30,7 +26,7 @@ PathMargin MinimumOfRatio(const Polynomial& numerator, const Polynomial& denomin
 }
 
 PathMargin DepthMargin(const CameraPath& path, const Eigen::Vector3d& h_initial) {
-  return MinimumOfRatio(path.ScaledPointPolynomials(h_initial)[2], NormSquared(path.EulerParameterPolynomials()));
+  return MinimumOfRatio(path.ScaledPointPolynomials(h_initial)[2], path.EulerParameterNormSquared());
 }
 
 PathMargin PinholeImageMargin(const CameraPath& path, const UnifiedCamera& camera, const Eigen::Vector3d& h_initial) {

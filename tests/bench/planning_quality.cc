@@ -44,26 +44,25 @@ struct HardScene {
   bool admitted = false;
 };
 
+// The scene a planner would get from a perfect estimate: the true camera,
+// pose and points, and the exact pixels (so Chesi's corrections are zero).
 PlanningScene TrueScene(const SyntheticScene& s) {
-  PlanningScene scene;
-  scene.camera = UnifiedCamera(s.camera_true);
-  scene.R_initial_desired = s.R_initial_desired;
-  scene.t_initial_desired = s.t_initial_desired_m;
-  scene.metric = true;
-  scene.points_initial = s.points_initial_m;
-  std::vector<double> depths;
-  for (size_t i = 0; i < s.points_initial_m.size(); ++i) {
-    scene.correspondence_index.push_back(static_cast<int>(i));
-    scene.pixel_correction_initial.push_back(Eigen::Vector2d::Zero());
-    scene.pixel_correction_desired.push_back(Eigen::Vector2d::Zero());
-    const Eigen::Vector3d desired = s.R_initial_desired.transpose() * (s.points_initial_m[i] - s.t_initial_desired_m);
-    scene.pixels_initial.push_back(*scene.camera.Project(s.points_initial_m[i]));
-    scene.pixels_desired.push_back(*scene.camera.Project(desired));
-    depths.push_back(s.points_initial_m[i].z());
+  const UnifiedCamera camera(s.camera_true);
+  EstimationProblem exact;
+  exact.camera = s.camera_true;
+  RelativePoseEstimate truth;
+  truth.method = EstimationMethod::kPnp;
+  truth.R_initial_desired = s.R_initial_desired;
+  truth.t_initial_desired = s.t_initial_desired_m;
+  truth.metric = true;
+  truth.points_initial = s.points_initial_m;
+  truth.inliers.assign(s.points_initial_m.size(), true);
+  truth.num_inliers = static_cast<int>(s.points_initial_m.size());
+  for (const Eigen::Vector3d& h : s.points_initial_m) {
+    exact.pixels_initial.push_back(*camera.Project(h));
+    exact.pixels_desired.push_back(*camera.Project(s.R_initial_desired.transpose() * (h - s.t_initial_desired_m)));
   }
-  std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
-  scene.depth_scale = depths[depths.size() / 2];
-  return scene;
+  return MakePlanningScene(exact, truth);
 }
 
 // A sphere across the straight path, clear of both ends.
