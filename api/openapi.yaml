@@ -236,10 +236,10 @@ paths:
                     plan_status: infeasible
                     method: maxmin
                     margins:
-                      depth_m: {index: 7, required: 0.0, slack: 0.7749524421671622, value: 0.49009109088970454, w: 1.0}
-                      image_px: {index: 0, required: 200.0, side: left, slack: -0.1664579789637185, value: 160.05008504870756, w: 1.0}
-                      obstacle_m: {index: 0, required: 0.08, slack: -0.16518513633425982, value: 0.06678518909325921, w: 0.49933053367197716}
-                    binding: {index: 0, kind: image_px, required: 200.0, side: left, slack: -0.1664579789637185, value: 160.05008504870756, w: 1.0}
+                      depth_m: {index: 7, lower_bound: 0.4900906007986136, required: 0.0, slack: 0.77495166721472, value: 0.4900910908897045, w: 1.0}
+                      image_px: {index: 0, lower_bound: 160.0500450987926, required: 200.0, side: left, slack: -0.1664581454216975, value: 160.05008504870756, w: 1.0}
+                      obstacle_m: {index: 0, lower_bound: 0.06678517587948117, required: 0.08, slack: -0.1651853015064854, value: 0.06678518909429208, w: 0.49933053200815214}
+                    binding: {index: 0, kind: image_px, lower_bound: 160.0500450987926, required: 200.0, side: left, slack: -0.1664581454216975, value: 160.05008504870756, w: 1.0}
         '500':
           description: A planning worker process died while planning this request (the server lives on).
           content:
@@ -465,9 +465,9 @@ components:
         camera: {cx: 338.0, cy: 250.0, fx: 430.0, fy: 275.0, height: 480, model: pinhole, width: 640}
         certificate:
           atoms: 46
-          binding: {index: 0, kind: obstacle_m, required: 0.08, slack: 0.6460413507766047, value: 0.13168330806212838, w: 0.49480330222610913}
+          binding: {index: 0, kind: obstacle_m, lower_bound: 0.13168325638039835, required: 0.08, slack: 0.6460407047549793, value: 0.1316833080637064, w: 0.4948033024751156}
           certified: true
-          method: exact_minimum_bernstein
+          method: bernstein_interval_proof
         certified: true
         constraints:
           image_margin_px: 5.0
@@ -547,9 +547,9 @@ components:
           - [277.7053863370105, 247.32439163716236]
           point: 8
         margins:
-          depth_m: {index: 7, required: 0.0, slack: 0.7749524421671621, value: 0.4900910908897045, w: 1.0}
-          image_px: {index: 0, required: 5.0, side: left, slack: 0.6460420210362815, value: 160.05008504870756, w: 1.0}
-          obstacle_m: {index: 0, required: 0.08, slack: 0.6460413507766047, value: 0.13168330806212838, w: 0.49480330222610913}
+          depth_m: {index: 7, lower_bound: 0.4900906007986136, required: 0.0, slack: 0.77495166721472, value: 0.4900910908897045, w: 1.0}
+          image_px: {index: 0, lower_bound: 160.0499299986225, required: 5.0, side: left, slack: 0.6460413749942604, value: 160.05008504870756, w: 1.0}
+          obstacle_m: {index: 0, lower_bound: 0.13168325638039835, required: 0.08, slack: 0.6460407047549793, value: 0.1316833080637064, w: 0.4948033024751156}
         method: maxmin
         metric: true
         solver: {iterations: 12, name: ipopt, solves: 1, status: solve_succeeded}
@@ -790,7 +790,7 @@ components:
           minimum: 1
           maximum: 4
           default: 2
-          description: Degree sigma of the Euler-parameter polynomial r(w). A pair too high to certify on this lens is a 400 invalid_planner_options.
+          description: Degree sigma of the Euler-parameter polynomial r(w).
         translation_degree: {type: integer, minimum: 1, maximum: 4, default: 2, description: 'Degree tau of the translation polynomial t(w).'}
         objective:
           description: '`feasible` stops at the first path that keeps every margin; `max_margin` maximizes the smallest normalized slack.'
@@ -1023,27 +1023,33 @@ components:
 
     Margin:
       description: |
-        The certified minimum of one constraint kind over the whole path
-        w in [0, 1] (exact, not sampled) and where it is attained.
+        The minimum of one constraint over the whole path w in [0, 1], not
+        sampled: a certified lower bound (a theorem about the plan's double
+        coefficients and the request's numbers, from interval arithmetic) and
+        the smallest value found with where it is reached;
+        lower_bound <= minimum <= value, and value - lower_bound is at most
+        1e-9 of the kind's reference size or 1e-6 of |value - required|, whichever is larger.
       type: object
       additionalProperties: false
-      required: [value, required, slack, w, index]
+      required: [value, lower_bound, required, slack, w, index]
       properties:
-        value: {type: number, description: 'The minimum over w in [0, 1], in the kind''s unit.'}
+        value: {type: number, description: 'The smallest value found over w in [0, 1] (reached at w), in the kind''s unit.'}
+        lower_bound: {type: [number, 'null'], description: 'Certified lower bound of the minimum, in the kind''s unit; null when none exists (an image or dead-zone atom of a feature not certainly in front of the camera).'}
         required: {type: number, description: 'What the constraint requires, in the kind''s unit.'}
-        slack: {type: number, description: '(value - required) / reference, dimensionless; >= 0 when the constraint holds.'}
-        w: {type: number, minimum: 0, maximum: 1, description: 'Where the minimum is attained.'}
+        slack: {type: [number, 'null'], description: '(lower_bound - required) / reference, dimensionless; >= 0 when the constraint is certified (null with lower_bound).'}
+        w: {type: number, minimum: 0, maximum: 1, description: 'Where value is reached.'}
         index: {type: integer, minimum: 0, description: 'The correspondence (image, depth, dead zone), the obstacle or the half-space.'}
 
     ImageMargin:
       description: A Margin of kind image_px, with the image side it is nearest to.
       type: object
       additionalProperties: false
-      required: [value, required, slack, w, index, side]
+      required: [value, lower_bound, required, slack, w, index, side]
       properties:
         value: {type: number}
+        lower_bound: {type: [number, 'null']}
         required: {type: number}
-        slack: {type: number}
+        slack: {type: [number, 'null']}
         w: {type: number, minimum: 0, maximum: 1}
         index: {type: integer, minimum: 0}
         side: {enum: [left, right, top, bottom]}
@@ -1060,15 +1066,16 @@ components:
         workspace_m: {$ref: '#/components/schemas/Margin'}
 
     BindingConstraint:
-      description: The constraint with the smallest normalized slack over the path (a Margin with its kind; `side` for image_px only).
+      description: The constraint with the smallest certified normalized slack over the path (a Margin with its kind; `side` for image_px only).
       type: object
       additionalProperties: false
-      required: [kind, value, required, slack, w, index]
+      required: [kind, value, lower_bound, required, slack, w, index]
       properties:
         kind: {$ref: '#/components/schemas/ConstraintKind'}
         value: {type: number}
+        lower_bound: {type: [number, 'null']}
         required: {type: number}
-        slack: {type: number}
+        slack: {type: [number, 'null']}
         w: {type: number, minimum: 0, maximum: 1}
         index: {type: integer, minimum: 0}
         side: {enum: [left, right, top, bottom]}
@@ -1085,15 +1092,22 @@ components:
         - type: 'null'
 
     Certificate:
-      description: "Planner-independent: every constraint's exact minimum over the continuous path."
+      description: "Planner-independent: a certified lower bound of every constraint's minimum over the continuous path."
       type: object
       additionalProperties: false
       required: [certified, method, atoms, binding]
       properties:
         certified: {const: true, description: 'Every constraint holds for every w in [0, 1] (always true in a stored plan).'}
         method:
-          description: '`exact_minimum_bernstein` (polynomial paths) or `lipschitz_subdivision` (PBVS sampled motions).'
-          enum: [exact_minimum_bernstein, lipschitz_subdivision]
+          description: |
+            `bernstein_interval_proof` (polynomial paths: each constraint compared with a level is a
+            polynomial, or a polynomial plus a polynomial times a square root for the unified lens,
+            built in interval arithmetic from the path's coefficients and proven nonnegative by
+            Bernstein subdivision, with interval branch and bound on the constraint itself where
+            that cannot decide) or `lipschitz_subdivision` (PBVS sampled motions: rigorous
+            derivative bounds between samples, the rounding of the computed values covered by an
+            allowance of 1e-12 of the reference size).
+          enum: [bernstein_interval_proof, lipschitz_subdivision]
         atoms: {type: integer, minimum: 1, description: 'Number of constraint atoms certified.'}
         binding: {$ref: '#/components/schemas/BindingOrNull'}
         sos:
@@ -1202,7 +1216,7 @@ components:
         `duplicate_correspondence`, `target_model_size_mismatch`,
         `invalid_target_model`, `invalid_scale`, `invalid_constraint` (e.g. an
         image margin that leaves no image), `invalid_planner_options` (e.g.
-        degrees too high to certify on the lens). Query parameters (400):
+        a degree outside 1..4). Query parameters (400):
         `invalid_parameter`. Not planned (422): `no_solution_in_front`,
         `too_few_inliers`, `degenerate_geometry`, `too_few_correspondences`
         (4–7 points that fit neither a plane nor a rotation),

@@ -17,6 +17,10 @@ add_library(vsplan_core
   src/path_margins.cc
   src/planning_scene.cc
   src/constraint_atoms.cc
+  src/atom_minima.cc
+  src/atom_polynomials.cc
+  src/interval_polynomial.cc
+  src/surd_positivity.cc
   src/path_certificate.cc
   src/plan.cc
   src/solver_lock.cc

@@ -1,5 +1,7 @@
 #include "vsplan/api/plan_codec.h"
 
+#include <cmath>
+
 #include "json_fields.h"
 #include "vsplan/api/estimate_codec.h"
 #include "vsplan/core/constraint_atoms.h"
@@ -33,12 +35,16 @@ bool IsFeatureKind(ConstraintKind kind) {
   return kind == ConstraintKind::kImage || kind == ConstraintKind::kDepth || kind == ConstraintKind::kDeadZone;
 }
 
+// A number, or null for -infinity (no lower bound could be proven).
+Json NumberOrNull(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
 Json WriteMinimum(const ConstraintMinimum& m, const PlanningScene& scene) {
   const int index = IsFeatureKind(m.atom.kind) ? scene.correspondence_index[m.atom.index] : m.atom.index;
   Json body = {{"kind", ConstraintKindName(m.atom.kind)},
                {"value", m.value},
+               {"lower_bound", NumberOrNull(m.lower_bound)},
                {"required", m.atom.required},
-               {"slack", m.slack()},
+               {"slack", NumberOrNull(m.slack())},
                {"w", m.w},
                {"index", index}};
   if (m.atom.kind == ConstraintKind::kImage) body["side"] = SideName(m.atom.side);
@@ -69,11 +75,13 @@ Json WriteTrajectory(const Plan& plan, const PlanSamples& samples) {
   } else if (plan.motion) {
     trajectory["parametrization"] = "sampled_motion";
     std::vector<Eigen::Vector3d> linear_velocity_camera;
-    for (int k = 0; k < StepCount(*plan.motion); ++k) linear_velocity_camera.push_back(LinearVelocityCamera(*plan.motion, k));
-    trajectory["motion"] = {{"sample_period_s", plan.motion->sample_period_s},
-                            {"linear_velocity_camera_mps", WriteVectors(linear_velocity_camera)},
-                            {"linear_velocity_initial_mps", WriteVectors(plan.motion->linear_velocity_initial_mps)},
-                            {"angular_velocity_camera_radps", WriteVectors(plan.motion->angular_velocity_camera_radps)}};
+    for (int k = 0; k < StepCount(*plan.motion); ++k)
+      linear_velocity_camera.push_back(LinearVelocityCamera(*plan.motion, k));
+    trajectory["motion"] = {
+        {"sample_period_s", plan.motion->sample_period_s},
+        {"linear_velocity_camera_mps", WriteVectors(linear_velocity_camera)},
+        {"linear_velocity_initial_mps", WriteVectors(plan.motion->linear_velocity_initial_mps)},
+        {"angular_velocity_camera_radps", WriteVectors(plan.motion->angular_velocity_camera_radps)}};
   }
   Json poses = Json::array();
   for (const PoseSample& pose : samples.poses) {
@@ -132,7 +140,7 @@ Json WriteConstraints(const PlanConstraints& constraints) {
 Json WriteCertificate(const Plan& plan, const PlanningScene& scene) {
   const PathCertificate& c = plan.certificate;
   Json body = {{"certified", c.certified},
-               {"method", plan.path ? "exact_minimum_bernstein" : "lipschitz_subdivision"},
+               {"method", plan.path ? "bernstein_interval_proof" : "lipschitz_subdivision"},
                {"atoms", c.minima.size()},
                {"binding", c.binding >= 0 ? WriteMinimum(c.minima[c.binding], scene) : Json(nullptr)}};
   if (plan.sos_min_gram_eigenvalue && plan.sos_max_residual)

@@ -313,6 +313,11 @@ void AddToClusters(double lo, double hi, std::vector<std::pair<double, double>>&
 
 }  // namespace
 
+double Binomial(int n, int k) {
+  VSPLAN_CHECK(0 <= k && k <= n && n <= kMaxCertifiedDegree);
+  return Binomials()[n][k];
+}
+
 BernsteinForm ToBernsteinOnUnitInterval(const Polynomial& p) {
   const int n = p.Degree();
   VSPLAN_CHECK(n <= kMaxCertifiedDegree);

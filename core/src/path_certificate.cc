@@ -7,7 +7,8 @@ namespace vsplan {
 std::optional<ConstraintMinimum> PathCertificate::SmallestOfKind(ConstraintKind kind) const {
   std::optional<ConstraintMinimum> smallest;
   for (const ConstraintMinimum& m : minima) {
-    if (m.atom.kind == kind && (!smallest || m.value - m.atom.required < smallest->value - smallest->atom.required))
+    if (m.atom.kind == kind &&
+        (!smallest || m.lower_bound - m.atom.required < smallest->lower_bound - smallest->atom.required))
       smallest = m;
   }
   return smallest;
@@ -18,7 +19,7 @@ PathCertificate CertifyAtoms(const std::vector<ConstraintAtom>& atoms, const std
   PathCertificate certificate;
   certificate.certified = true;
   for (size_t i = 0; i < atoms.size(); ++i) {
-    certificate.minima.push_back({atoms[i], minima[i].value, minima[i].w});
+    certificate.minima.push_back({atoms[i], minima[i].value, minima[i].w, minima[i].lower_bound});
     const ConstraintMinimum& m = certificate.minima.back();
     certificate.certified = certificate.certified && m.satisfied();
     if (certificate.binding < 0 || m.slack() < certificate.minima[certificate.binding].slack())

@@ -44,11 +44,6 @@ constexpr double kResolution = 1e-6;
 constexpr double kRoundingAllowance = 1e-12;
 constexpr int kMaxDepth = 40;
 
-bool IsFeatureAtom(const ConstraintAtom& atom) {
-  return atom.kind == ConstraintKind::kImage || atom.kind == ConstraintKind::kDepth ||
-         atom.kind == ConstraintKind::kDeadZone;
-}
-
 // What a bound on an interval needs from its ends.
 struct EndPoint {
   double time_s = 0.0;
@@ -231,10 +226,9 @@ PathMargin MinimumOverMotion(const SampledMotion& motion, const PlanningScene& s
     stack.push_back({in.step, in.a, middle, in.depth + 1});
   }
   const double w = best.time_s / MotionDuration(motion);
-  if (best.value < atom.required) return {best.value, w};
-  // A bound that could not be resolved (an undefined projection) reports the
-  // sentinel of an undefined value: not certified.
-  return {std::isfinite(lower) ? std::min(lower, best.value) : -atom.reference, w};
+  if (best.value < atom.required) return {best.value, w, best.value};
+  // A bound that could not be resolved (an undefined projection) has none.
+  return {best.value, w, std::isfinite(lower) ? std::min(lower, best.value) : -kInfinity};
 }
 
 }  // namespace

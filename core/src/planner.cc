@@ -3,8 +3,6 @@
 #include <cmath>
 #include <string>
 
-#include "vsplan/core/constraint_atoms.h"
-#include "vsplan/core/interval_minimum.h"
 #include "vsplan/core/maxmin_planner.h"
 #include "vsplan/core/pbvs_planner.h"
 #include "vsplan/core/sos_planner.h"
@@ -19,7 +17,7 @@ bool IsPositive(double value) { return std::isfinite(value) && value > 0.0; }
 
 }  // namespace
 
-std::optional<Error> ValidatePlannerOptions(const PlanningScene& scene, const PlannerOptions& options) {
+std::optional<Error> ValidatePlannerOptions(const PlannerOptions& options) {
   for (const auto& [name, degree] : {std::pair{"rotation_degree", options.rotation_degree},
                                      std::pair{"translation_degree", options.translation_degree}}) {
     if (degree < 1 || degree > kMaxPathDegree)
@@ -30,22 +28,13 @@ std::optional<Error> ValidatePlannerOptions(const PlanningScene& scene, const Pl
   if (!IsPositive(options.sample_period_s)) return InvalidOptions("sample_period_s must be a finite number > 0");
   if (options.horizon_steps < 1 || options.horizon_steps > kMaxHorizonSteps)
     return InvalidOptions("horizon_steps must be in 1.." + std::to_string(kMaxHorizonSteps));
-  if (options.method != PlannerMethod::kPbvs &&
-      CertificationDegree(scene.camera, options.rotation_degree, options.translation_degree) > kMaxCertifiedDegree)
-    return InvalidOptions(
-        "rotation_degree " + std::to_string(options.rotation_degree) + " with translation_degree " +
-        std::to_string(options.translation_degree) +
-        " is too high to certify on this lens (the exact unified-model image condition would need "
-        "polynomials of degree " +
-        std::to_string(CertificationDegree(scene.camera, options.rotation_degree, options.translation_degree)) + " > " +
-        std::to_string(kMaxCertifiedDegree) + "); lower a degree");
   return std::nullopt;
 }
 
 Result<Plan> PlanCameraMotion(const PlanningScene& scene, const PlanConstraints& constraints,
                               const PlannerOptions& options) {
   if (std::optional<Error> error = ValidatePlanConstraints(scene, constraints)) return *error;
-  if (std::optional<Error> error = ValidatePlannerOptions(scene, options)) return *error;
+  if (std::optional<Error> error = ValidatePlannerOptions(options)) return *error;
   switch (options.method) {
     case PlannerMethod::kMaxMin:
       return PlanMaxMin(scene, constraints, options);

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
@@ -229,6 +230,36 @@ TEST_F(CliTest, PlanWritesAPlanForEveryScenarioEndingOnTheMeasuredPixels) {
     }
     for (const char* key : {"estimate", "margins", "certificate", "solver", "timings_ms", "virtual_trajectories"})
       EXPECT_TRUE(plan.contains(key)) << key;
+  }
+}
+
+// A reported defect (unified lens, noise-free, a 20 px dead zone, degrees 1
+// and 1): the straight path's image trajectory passes 3.9 px from (cx, cy),
+// and a certificate from squared candidate polynomials missed it. The plan
+// must either not be certified or keep every one of its 20001 samples out of
+// the dead zone.
+TEST_F(CliTest, UnifiedDeadZoneReproIsNotCertifiedThroughTheDeadZone) {
+  const fs::path request = fs::path(VSPLAN_TEST_DATA_DIR) / "repro" / "unified-dead-zone-missed-minimum.json";
+  const fs::path out = directory_ / "plan.json";
+  const CliRun run = Run("plan " + Quote(request) + " --samples 20001 --out " + Quote(out));
+  ASSERT_TRUE(run.exit_code == 0 || run.exit_code == 5) << run.err;
+  const json plan = json::parse(ReadTextFile(out));
+  const double cx = plan["camera"]["cx"], cy = plan["camera"]["cy"], radius = plan["camera"]["dead_zone_radius_px"];
+  double closest = std::numeric_limits<double>::infinity();
+  for (const json& trajectory : plan["image_trajectories"]) {
+    for (const json& pixel : trajectory["pixels"]) {
+      if (!pixel.is_null())
+        closest = std::min(closest, std::hypot(pixel[0].get<double>() - cx, pixel[1].get<double>() - cy));
+    }
+  }
+  const json& dead_zone = plan["margins"]["dead_zone_px"];
+  EXPECT_LE(dead_zone["lower_bound"].get<double>(), closest);  // certified below every sample
+  if (plan["certified"].get<bool>()) {
+    EXPECT_GE(closest, radius);
+  } else {
+    EXPECT_EQ(run.exit_code, 5);
+    EXPECT_LT(closest, radius);
+    EXPECT_NEAR(dead_zone["value"].get<double>(), closest, 1e-6);  // the minimum found is the sampled one
   }
 }
 

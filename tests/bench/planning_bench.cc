@@ -8,15 +8,15 @@
 #include <benchmark/benchmark.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "vsplan/api/json_error.h"
 #include "vsplan/api/plan_codec.h"
 #include "vsplan/api/plan_conversion.h"
 #include "vsplan/api/scenario_codec.h"
+#include "vsplan/core/path_certificate.h"
 #include "vsplan/core/plan_pipeline.h"
 #include "vsplan/core/planner.h"
 
@@ -79,6 +79,26 @@ void BM_EstimatePlanCertify(benchmark::State& state, const std::string& scenario
   Report(state, last);
 }
 
+// The certificate alone (CertifyPath) of the maxmin plan of a public
+// scenario, as the pipeline computes it after planning.
+void BM_Certify(benchmark::State& state, const std::string& scenario) {
+  const Input input = LoadScenario(scenario, PlannerMethod::kMaxMin);
+  const Result<PlanningRun> run = EstimateAndPlan(input.problem, input.constraints, input.options);
+  if (!run.ok() || !run->plan.path) {
+    state.SkipWithError("no polynomial plan");
+    return;
+  }
+  const std::vector<ConstraintAtom> atoms = BuildConstraintAtoms(run->scene, input.constraints);
+  bool certified = false;
+  for (auto _ : state) {
+    const PathCertificate certificate = CertifyPath(*run->plan.path, run->scene, atoms);
+    certified = certificate.certified;
+    benchmark::DoNotOptimize(certificate);
+  }
+  state.counters["atoms"] = static_cast<double>(atoms.size());
+  state.counters["certified"] = certified;
+}
+
 // What `vsplan plan` does in-process for a request, minus process start and
 // file I/O: estimation + planning + certification, then the plan encoded as
 // JSON text (101 samples). The baseline of the HTTP single-plan latency.
@@ -101,6 +121,11 @@ void BM_PlanCommand(benchmark::State& state, const std::string& scenario) {
 void RegisterAll() {
   benchmark::RegisterBenchmark("BM_PlanCommand/maxmin/pinhole-dice-obstacle", BM_PlanCommand, "pinhole-dice-obstacle")
       ->Unit(benchmark::kMillisecond);
+  for (const char* scenario : {"pinhole-dice-obstacle", "pinhole-visibility", "pinhole-conundrum-170deg",
+                               "fisheye-rotation-obstacle", "fisheye-translation-obstacle"}) {
+    benchmark::RegisterBenchmark((std::string("BM_Certify/maxmin/") + scenario).c_str(), BM_Certify, scenario)
+        ->Unit(benchmark::kMicrosecond);
+  }
   struct Case {
     const char* scenario;
     PlannerMethod method;

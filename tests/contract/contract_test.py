@@ -916,14 +916,19 @@ class ContractSuite:
             ("image_margin_px 300 (no image left)",
              edit(lambda b: b["constraints"].update(image_margin_px=300)), "invalid_constraint",
              "/constraints/image_margin_px"),
-            ("degrees 4/4 on the fisheye lens", fisheye, "invalid_planner_options", None),
         ]
         steps = []
         for label, body, code, field in cases:
             steps.append(("POST %s is 400 %s" % (label, code),
                           lambda server, body=body, code=code, field=field: self.post(server, body, 400, code, field)))
         steps.append(("POST two violations lists both in errors", self.two_violations))
+        steps.append(("POST degrees 4/4 on the fisheye lens is planned and certified",
+                      lambda server, body=fisheye: self.require_certified(self.post(server, body, 201))))
         return steps
+
+    @staticmethod
+    def require_certified(plan):
+        require(plan["certified"] and plan["certificate"]["certified"], "not certified: %r" % plan["certificate"])
 
     def two_violations(self, server):
         body = self.dice()

@@ -1,6 +1,8 @@
 // Constraint atoms: pointwise values and Jacobians against the camera model
-// and central differences; exact minima over the path against dense sampling
-// (10^4 points) of the corrected image trajectory through the real lens.
+// and central differences; certified minima over the path against dense
+// sampling (10^4 points) of the corrected image trajectory through the real
+// lens. (certificate_fuzz_test.cc does the same on 4 x 10^4 adversarial paths
+// in long double.)
 
 #include "vsplan/core/constraint_atoms.h"
 
@@ -130,9 +132,7 @@ TEST_P(ConstraintAtomsOnCamera, MinimaAreNeverUndercutByDenseSampling) {
   for (int trial = 0; trial < 12; ++trial) {
     const PlanningScene scene = RandomScene(rng, GetParam());
     const std::vector<ConstraintAtom> atoms = BuildConstraintAtoms(scene, SomeConstraints());
-    int tau = 2 + trial % 2;
-    if (CertificationDegree(scene.camera, 2, tau) > kMaxCertifiedDegree) tau = 2;
-    const CameraPath path = RandomPath(rng, scene, 2, tau);
+    const CameraPath path = RandomPath(rng, scene, 2, 2 + trial % 2);
     const std::vector<PathMargin> minima = AtomMinima(path, scene, atoms);
     ASSERT_EQ(minima.size(), atoms.size());
     for (size_t a = 0; a < atoms.size(); ++a) {
@@ -140,12 +140,17 @@ TEST_P(ConstraintAtomsOnCamera, MinimaAreNeverUndercutByDenseSampling) {
       for (int i = 0; i <= kSamples; ++i)
         sampled = std::min(sampled, DirectValue(path, scene, atoms[a], double(i) / kSamples));
       const double scale = 1.0 + std::abs(sampled);
-      // Never below the certified minimum by more than 1e-9 relative ...
-      EXPECT_GE(sampled, minima[a].value - 1e-9 * scale) << "atom " << a << " trial " << trial;
-      // ... and the certified minimum is reached (the grid misses it by O(h^2)).
+      // Never below the certified lower bound (up to the rounding of this
+      // double-precision sampling) ...
+      EXPECT_GE(sampled, minima[a].lower_bound - 1e-12 * scale) << "atom " << a << " trial " << trial;
+      // ... within the documented gap of the value found ...
+      const double gap = CertificateGap(atoms[a], minima[a].value);
+      EXPECT_LE(minima[a].value - minima[a].lower_bound, gap + 1e-15 * std::abs(minima[a].value))
+          << "atom " << a << " trial " << trial;
+      // ... and the value is reached (the grid misses it by O(h^2)).
       EXPECT_LE(sampled, minima[a].value + 1e-5 * scale) << "atom " << a << " trial " << trial;
       EXPECT_NEAR(DirectValue(path, scene, atoms[a], minima[a].w), minima[a].value, 1e-9 * scale);
-      worst_gap = std::max(worst_gap, (minima[a].value - sampled) / scale);
+      worst_gap = std::max(worst_gap, (minima[a].lower_bound - sampled) / scale);
     }
   }
   RecordProperty("worst_relative_undercut", std::to_string(worst_gap));
@@ -156,6 +161,44 @@ INSTANTIATE_TEST_SUITE_P(Lenses, ConstraintAtomsOnCamera,
                                            CameraIntrinsics{296.9, 298.4, 316.8, 254.9, 0.0, 1.291, 659, 432, 0},
                                            CameraIntrinsics{296.9, 298.4, 316.8, 254.9, 0.0, 0.8, 659, 432, 40},
                                            CameraIntrinsics{500, 480, 320, 240, 0.0, 0.0, 640, 480, 30}));
+
+// A reported defect: planar motion with the feature at camera height
+// (c_y = 0 identically) on a unified lens, where a squared candidate
+// polynomial has only double roots. xi = 1.2, t(w) = (2w - 2w^2, 0, w),
+// identity rotation, h = (0.3, 0, 2), cx = 30: u dips to 5.60 px at w = 0.534,
+// so a 20 px margin is broken; it was certified with 57.1 px at w = 0.
+TEST(PathCertificate, UnifiedPlanarMotionDipIsFoundAndNotCertified) {
+  PlanningScene scene;
+  scene.camera = UnifiedCamera(CameraIntrinsics{400, 400, 30, 240, 0.0, 1.2, 640, 480, 0});
+  scene.t_initial_desired = Eigen::Vector3d(0.0, 0.0, 1.0);
+  scene.points_initial = {Eigen::Vector3d(0.3, 0.0, 2.0)};
+  scene.pixel_correction_initial = scene.pixel_correction_desired = {Eigen::Vector2d::Zero()};
+  scene.correspondence_index = {0};
+  scene.metric = true;
+  const CameraPath path(Eigen::Matrix3d::Identity(), scene.t_initial_desired, 1, 2, {},
+                        {Eigen::Vector3d(2.0, 0.0, 1.0)});
+  PlanConstraints constraints;
+  constraints.image_margin_px = 20.0;
+  const std::vector<ConstraintAtom> atoms = BuildConstraintAtoms(scene, constraints);
+  const PathCertificate certificate = CertifyPath(path, scene, atoms);
+  EXPECT_FALSE(certificate.certified);
+  // The left side, from the closed form u(w) = cx + fx p_x / (p_z + xi |p|).
+  double sampled = std::numeric_limits<double>::infinity(), argmin = 0.0;
+  for (int i = 0; i <= 100000; ++i) {
+    const double w = i / 100000.0;
+    const Eigen::Vector3d p(0.3 - 2 * w + 2 * w * w, 0.0, 2.0 - w);
+    const double u = 30.0 + 400.0 * p.x() / (p.z() + 1.2 * p.norm());
+    if (u < sampled) sampled = u, argmin = w;
+  }
+  EXPECT_NEAR(sampled, 5.60, 0.005);
+  EXPECT_NEAR(argmin, 0.534, 0.001);
+  const ConstraintMinimum& left = certificate.minima[0];
+  ASSERT_EQ(left.atom.side, ImageSide::kLeft);
+  EXPECT_LE(left.lower_bound, sampled);
+  EXPECT_NEAR(left.value, sampled, 1e-6);
+  EXPECT_NEAR(left.w, argmin, 1e-4);
+  EXPECT_EQ(certificate.binding, 0);
+}
 
 TEST(PathCertificate, CertifiedOnlyWhenEveryMinimumMeetsItsRequirement) {
   std::mt19937_64 rng(3);

@@ -154,12 +154,18 @@ TEST(MaxMinPlanner, ErrorPathsHaveTheirCodes) {
     ASSERT_FALSE(run.ok());
     EXPECT_EQ(run.error().code, ErrorCode::kScaleRequired);
   }
-  // The exact unified-lens condition is too high a degree for sigma = tau = 4.
+  // Every degree up to kMaxPathDegree is planned and certified on every
+  // lens (the certificate has no degree limit of its own).
   scene = LookAtScene();
   scene.camera_true.xi = scene.camera_estimate.xi = 0.8;
   PlannerOptions high;
-  high.rotation_degree = high.translation_degree = 4;
-  EXPECT_EQ(TryRun(scene, {}, high).error().code, ErrorCode::kInvalidPlannerOptions);
+  high.rotation_degree = high.translation_degree = kMaxPathDegree;
+  const Result<PlanningRun> run = TryRun(scene, {}, high);
+  ASSERT_TRUE(run.ok());
+  EXPECT_EQ(run->plan.status, PlanStatus::kCertified);
+  PlannerOptions too_high;
+  too_high.rotation_degree = kMaxPathDegree + 1;
+  EXPECT_EQ(TryRun(scene, {}, too_high).error().code, ErrorCode::kInvalidPlannerOptions);
 }
 
 // A pure rotation (Chaumette's conundrum: 170 degrees about the optical

@@ -125,18 +125,18 @@ std::vector<double> DenseMinima(const SampledMotion& motion, const PlanningScene
   return minima;
 }
 
-// Never below the certified value; close to it (satisfied atoms report the
-// certified lower bound, violated ones a sampled value).
+// Never below the certified lower bound; the value found is reached.
 void ExpectCertificateMatchesDenseSampling(const PathCertificate& certificate, const std::vector<double>& dense) {
   ASSERT_EQ(certificate.minima.size(), dense.size());
   for (size_t a = 0; a < dense.size(); ++a) {
     const ConstraintMinimum& m = certificate.minima[a];
     SCOPED_TRACE(std::string(ConstraintKindName(m.atom.kind)) + " atom " + std::to_string(a));
     const double reference = m.atom.reference;
+    EXPECT_LE(m.lower_bound, m.value);
     if (m.satisfied()) {
-      EXPECT_GE(dense[a], m.value - kRoundingTolerance * reference);
+      EXPECT_GE(dense[a], m.lower_bound - kRoundingTolerance * reference);
     } else {
-      EXPECT_GE(dense[a], m.value - 1e-6 * reference);  // the branch and bound resolution
+      EXPECT_GE(dense[a], m.lower_bound - 1e-6 * reference);  // the branch and bound resolution
     }
     EXPECT_LE(dense[a], m.value + kTightnessTolerance * reference);
   }

@@ -279,12 +279,15 @@ TEST(SosPlannerTest, WorkspaceAndDepthMarginsAreTheNormalizedSlacks) {
   for (const SosConstraintCertificate& c : sos.constraints) {
     const ConstraintMinimum& m = plan->certificate.minima[c.atom];
     if (m.atom.kind != ConstraintKind::kWorkspace && m.atom.kind != ConstraintKind::kDepth) continue;
-    EXPECT_NEAR(MinimumOfRatio(c.constraint, c.weight).value, m.slack(), 1e-12) << "atom " << c.atom;
+    const double value_slack = NormalizedSlack(m.atom, m.value);
+    EXPECT_NEAR(MinimumOfRatio(c.constraint, c.weight).value, value_slack, 1e-12) << "atom " << c.atom;
+    EXPECT_LE(m.slack(), value_slack) << "atom " << c.atom;  // the certified slack is a lower bound
   }
   const std::optional<ConstraintMinimum> workspace = plan->certificate.SmallestOfKind(ConstraintKind::kWorkspace);
   ASSERT_TRUE(workspace.has_value());
   EXPECT_NEAR(workspace->value, -0.02, 1e-12);
-  EXPECT_NEAR(sos.program_margin, workspace->slack(), kSolverTolerance);  // the binding atom
+  EXPECT_NEAR(sos.program_margin, NormalizedSlack(workspace->atom, workspace->value),
+              kSolverTolerance);  // the binding atom
 }
 
 // ---------------------------------------------------------------------------

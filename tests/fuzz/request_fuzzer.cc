@@ -26,7 +26,7 @@ void ValidatePlanningInputs(const vsplan::api::PlanRequest& request) {
   const vsplan::PlanConstraints constraints = vsplan::api::ToPlanConstraints(request.constraints);
   const vsplan::PlannerOptions options = vsplan::api::ToPlannerOptions(request.planner);
   (void)vsplan::ValidatePlanConstraints(scene, constraints);
-  (void)vsplan::ValidatePlannerOptions(scene, options);
+  (void)vsplan::ValidatePlannerOptions(options);
 }
 
 }  // namespace

@@ -25,13 +25,17 @@
 //     },
 //     "image_trajectories": [{"point": i, "pixels": [[u, v] | null, ...]}, ...],   aligned with samples
 //     "virtual_trajectories": [{"point": i, "points": [[x, y] | null, ...]}, ...],  virtual plane (Shen–Chesi (40))
-//     "margins": {kind: {"value", "required", "slack", "w", "index", "side"?}},
-//         kind in image_px, depth_m, dead_zone_px, obstacle_m, workspace_m: the
-//         smallest certified minimum of the kind over [0, 1]; index is the
-//         point (image, depth, dead zone; correspondence index), the obstacle
-//         or the half-space; slack = (value - required) / reference
-//     "certificate": {"certified", "method": "exact_minimum_bernstein" | "lipschitz_subdivision",
-//                     "atoms": n, "binding": {kind, index, w, value, required, slack} | null,
+//     "margins": {kind: {"value", "lower_bound", "required", "slack", "w", "index", "side"?}},
+//         kind in image_px, depth_m, dead_zone_px, obstacle_m, workspace_m:
+//         the atom of the kind with the smallest certified slack; lower_bound
+//         is the certified lower bound of its minimum over [0, 1] (null when
+//         none exists, e.g. a feature behind the camera somewhere), value the
+//         smallest value found, reached at w (lower_bound <= min <= value);
+//         index is the point (image, depth, dead zone; correspondence index),
+//         the obstacle or the half-space; slack = (lower_bound - required) /
+//         reference (null with lower_bound)
+//     "certificate": {"certified", "method": "bernstein_interval_proof" | "lipschitz_subdivision",
+//                     "atoms": n, "binding": {kind, index, w, value, lower_bound, required, slack} | null,
 //                     "sos"?: {"min_gram_eigenvalue", "max_residual"}},
 //     "solver": {"name", "status", "iterations", "solves"},
 //     "timings_ms": {"estimation", "planning", "certification"}

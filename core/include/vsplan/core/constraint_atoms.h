@@ -23,6 +23,8 @@
 // Thread-safety: pure functions; safe to call concurrently.
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <string_view>
 #include <vector>
 
@@ -71,20 +73,40 @@ std::optional<Eigen::Vector2d> CorrectedPixel(const PlanningScene& scene, int fe
 bool EvaluateAtoms(const CameraPath& path, const PlanningScene& scene, const std::vector<ConstraintAtom>& atoms,
                    double w, Eigen::VectorXd* values, Eigen::MatrixXd* jacobian = nullptr);
 
-// The exact minimum over w in [0, 1] of each atom (section 4 of the issue):
-// the smallest of the values at the ends and at every real root of a
-// polynomial that vanishes at all critical points of g (root isolation with
-// rigorous bounds, interval_minimum.h; no sampling). Image and dead-zone
-// atoms assume the depth is positive on the whole path (certify depth first);
-// where it is not, their minimum is reported over the part where the point
-// projects.
+// A certified lower bound of every atom's minimum over the continuous
+// interval w in [0, 1], with the smallest value found and where
+// (atom_minima.cc): lower_bound <= min_w g(w) <= value = g(w) up to rounding.
+// lower_bound is a theorem about the double inputs (the path's coefficients,
+// the scene, the atoms): a positivity proof in interval arithmetic, no
+// sampling and no candidate search decides it. value - lower_bound is at
+// most CertificateGap(atom, value) unless a proof could not decide and the
+// interval branch and bound ran out of boxes. An image or dead-zone atom
+// whose feature is not certainly in front of the camera on the whole path
+// (depth lower bound <= 0) has lower_bound = -infinity.
+//
+// The method that proves the bounds: positivity proofs of the atom compared
+// with a level, in Bernstein form (the default, and what certificates use),
+// or interval branch and bound on the atom itself alone (its fallback, slower;
+// selectable so that tests can hold one against the other).
+enum class MinimumProofMethod { kBernstein, kIntervalBranchAndBound };
 std::vector<PathMargin> AtomMinima(const CameraPath& path, const PlanningScene& scene,
-                                   const std::vector<ConstraintAtom>& atoms);
+                                   const std::vector<ConstraintAtom>& atoms,
+                                   MinimumProofMethod method = MinimumProofMethod::kBernstein);
 
-// The largest polynomial degree AtomMinima isolates roots of for a path of
-// these degrees on this camera; it must not exceed kMaxCertifiedDegree
-// (interval_minimum.h), which planners check before planning.
-int CertificationDegree(const UnifiedCamera& camera, int rotation_degree, int translation_degree);
+inline bool IsFeatureAtom(const ConstraintAtom& atom) {
+  return atom.kind == ConstraintKind::kImage || atom.kind == ConstraintKind::kDepth ||
+         atom.kind == ConstraintKind::kDeadZone;
+}
+
+// The gap AtomMinima aims for: a billionth of the atom's reference size
+// (2.4e-7 px on a 640 x 480 image) or a millionth of its distance to the
+// requirement, whichever is larger.
+inline constexpr double kCertificateGapOfReference = 1e-9;
+inline constexpr double kCertificateGapOfSlack = 1e-6;
+inline double CertificateGap(const ConstraintAtom& atom, double value) {
+  return std::max(kCertificateGapOfReference * atom.reference,
+                  kCertificateGapOfSlack * std::abs(value - atom.required));
+}
 
 inline double NormalizedSlack(const ConstraintAtom& atom, double value) {
   return (value - atom.required) / atom.reference;

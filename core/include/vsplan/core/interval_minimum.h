@@ -34,6 +34,9 @@ namespace vsplan {
 // and reaches 6 (2 sigma + tau) + 2 (constraint_atoms.cc).
 inline constexpr int kMaxCertifiedDegree = 56;
 
+// C(n, k), an exact double for 0 <= k <= n <= kMaxCertifiedDegree (checked).
+double Binomial(int n, int k);
+
 // The Bernstein coefficients of p on an interval as computed in double, each
 // with a rigorous bound: |coefficients[i] - exact b_i| <= error_bounds[i].
 struct BernsteinForm {

@@ -10,9 +10,9 @@
 //   max_{x, s} s   s.t.   slack_a(x, w) >= s  for every pair,
 // solved by Ipopt from the straight line (or the previous solution) with
 // exact first derivatives (EvaluateAtoms) and the Hessian of the Lagrangian
-// by forward differences of them. After each solve the exact minimum of every
-// atom over [0, 1] (AtomMinima) is compared with s; the atoms whose continuous
-// minimum is below s add their argmin w to the set (and, near an end, points
+// by forward differences of them. After each solve the certified minimum of
+// every atom over [0, 1] (AtomMinima) is compared with s; the atoms whose
+// continuous minimum is below s add their argmin w to the set (and, near an end, points
 // closer to it), and the NLP is solved again, until the continuous minimum
 // equals the set's minimum (to kMaxMinTolerance): the plan is then optimal for
 // the continuous problem, not only for the samples.

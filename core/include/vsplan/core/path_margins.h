@@ -11,6 +11,7 @@
 // the certified root isolation of interval_minimum.h.
 
 #include <Eigen/Core>
+#include <limits>
 
 #include "vsplan/core/camera.h"
 #include "vsplan/core/camera_path.h"
@@ -18,9 +19,13 @@
 
 namespace vsplan {
 
+// The minimum of a constraint over w in [0, 1], in the constraint's unit.
 struct PathMargin {
-  double value = 0.0;  // the minimum over w in [0, 1], in the constraint's unit
-  double w = 0.0;      // where it is reached
+  double value = 0.0;  // the smallest value found, reached at w (an upper bound of the minimum)
+  double w = 0.0;
+  // A lower bound of the minimum; certified where the producer says so
+  // (AtomMinima, CertifySampledMotion); -infinity when none is known.
+  double lower_bound = -std::numeric_limits<double>::infinity();
 };
 
 // min over [0, 1] of N(w) / D(w). Precondition: D > 0 on [0, 1].

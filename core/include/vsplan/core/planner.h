@@ -16,12 +16,11 @@
 
 namespace vsplan {
 
-// invalid_planner_options: a degree outside 1..kMaxPathDegree, a degree pair
-// whose certification polynomials exceed kMaxCertifiedDegree on this lens, a
+// invalid_planner_options: a degree outside 1..kMaxPathDegree, a
 // non-positive or non-finite time limit or sample period, a horizon outside
 // 1..kMaxHorizonSteps.
 inline constexpr int kMaxHorizonSteps = 1000;
-std::optional<Error> ValidatePlannerOptions(const PlanningScene& scene, const PlannerOptions& options);
+std::optional<Error> ValidatePlannerOptions(const PlannerOptions& options);
 
 Result<Plan> PlanCameraMotion(const PlanningScene& scene, const PlanConstraints& constraints,
                               const PlannerOptions& options);
