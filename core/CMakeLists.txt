@@ -1,41 +1,77 @@
 # vsplan_core: the math. No I/O, no JSON, no sockets, no global state.
-add_library(vsplan_core
-  src/camera.cc
-  src/rotation.cc
-  src/two_view_geometry.cc
-  src/essential.cc
-  src/homography.cc
-  src/rotation_only.cc
-  src/model_selection.cc
-  src/pnp.cc
-  src/two_view_refinement.cc
-  src/pose_estimation.cc
-  src/synthetic_scene.cc
-  src/polynomial.cc
-  src/interval_minimum.cc
-  src/camera_path.cc
-  src/path_margins.cc
-  src/planning_scene.cc
-  src/constraint_atoms.cc
-  src/atom_minima.cc
-  src/atom_polynomials.cc
-  src/interval_polynomial.cc
-  src/surd_positivity.cc
-  src/path_certificate.cc
-  src/plan.cc
-  src/solver_lock.cc
-  src/maxmin_planner.cc
-  src/sos_planner.cc src/sos_gram.cc src/sos_program.cc src/sos_csdp.cc
-  src/pbvs_planner.cc
-  src/pbvs_motion.cc
-  src/pbvs_certification.cc
-  src/qp_banded.cc
-  src/planner.cc
-  src/plan_pipeline.cc
-  src/plan_samples.cc
-)
+#
+# One static library per subsystem (core/README.md), linked in the order of
+# their dependencies. A subsystem's public headers are in
+# <subsystem>/include/vsplan/core/<subsystem>/ and reach whoever links it; its
+# private headers are in <subsystem>/src/ and reach only the subsystems above
+# it and the tests, through the target vsplan_core_<subsystem>_internal. A
+# subsystem sees only what it links, so an include that points the wrong way
+# (certify including a planner header, say) does not compile.
+
+# vsplan_core_subsystem(NAME [SOURCES ...] [DEPENDS target ...] [PRIVATE_LIBS target ...])
+function(vsplan_core_subsystem name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;PRIVATE_LIBS" ${ARGN})
+  set(dir ${CMAKE_CURRENT_SOURCE_DIR}/${name})
+  set(target vsplan_core_${name})
+  if(ARG_SOURCES)
+    list(TRANSFORM ARG_SOURCES PREPEND ${dir}/src/)
+    add_library(${target} STATIC ${ARG_SOURCES})
+    target_include_directories(${target} PUBLIC ${dir}/include PRIVATE ${dir}/src)
+    target_link_libraries(${target} PUBLIC ${ARG_DEPENDS} PRIVATE ${ARG_PRIVATE_LIBS} vsplan_warnings)
+  else()
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE ${dir}/include)
+    target_link_libraries(${target} INTERFACE ${ARG_DEPENDS})
+  endif()
+  add_library(${target}_internal INTERFACE)
+  if(EXISTS ${dir}/src)
+    target_include_directories(${target}_internal INTERFACE ${dir}/src)
+  endif()
+  target_link_libraries(${target}_internal INTERFACE ${target})
+endfunction()
+
+vsplan_core_subsystem(base DEPENDS Eigen3::Eigen)
+vsplan_core_subsystem(geometry
+  SOURCES camera.cc rotation.cc
+  DEPENDS vsplan_core_base)
+vsplan_core_subsystem(estimation
+  SOURCES two_view_geometry.cc essential.cc homography.cc rotation_only.cc model_selection.cc pnp.cc
+          two_view_refinement.cc pose_estimation.cc
+  DEPENDS vsplan_core_geometry
+  PRIVATE_LIBS opencv_core opencv_calib3d)
+vsplan_core_subsystem(path
+  SOURCES polynomial.cc camera_path.cc sampled_motion.cc
+  DEPENDS vsplan_core_geometry)
+vsplan_core_subsystem(scene
+  SOURCES planning_scene.cc
+  DEPENDS vsplan_core_geometry)
+vsplan_core_subsystem(certify
+  SOURCES interval_minimum.cc interval_polynomial.cc surd_positivity.cc atom_polynomials.cc atom_minima.cc
+          constraint_atoms.cc path_certificate.cc motion_certificate.cc
+  DEPENDS vsplan_core_path vsplan_core_scene)
+vsplan_core_subsystem(solvers
+  SOURCES solver_lock.cc sos_csdp.cc qp_banded.cc
+  DEPENDS vsplan_core_base
+  PRIVATE_LIBS csdp::csdp)
+vsplan_core_subsystem(planners
+  SOURCES plan.cc plan_camera_motion.cc estimate_and_plan.cc plan_samples.cc maxmin_planner.cc
+          sos_gram.cc sos_program.cc sos_planner.cc pbvs_planner.cc
+  DEPENDS vsplan_core_certify vsplan_core_estimation
+  PRIVATE_LIBS vsplan_core_certify_internal vsplan_core_solvers_internal PkgConfig::IPOPT)
+vsplan_core_subsystem(sim
+  SOURCES synthetic_scene.cc
+  DEPENDS vsplan_core_estimation
+  PRIVATE_LIBS vsplan_core_estimation_internal)
+
+# What api, service and clients link: every subsystem, public headers only.
+add_library(vsplan_core INTERFACE)
+target_link_libraries(vsplan_core INTERFACE vsplan_core_base vsplan_core_geometry vsplan_core_estimation
+  vsplan_core_path vsplan_core_scene vsplan_core_certify vsplan_core_planners vsplan_core_sim)
 add_library(vsplan::core ALIAS vsplan_core)
-target_include_directories(vsplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vsplan_core
-  PUBLIC Eigen3::Eigen
-  PRIVATE opencv_core opencv_calib3d PkgConfig::IPOPT csdp::csdp vsplan_warnings)
+
+# What the tests link: every subsystem with its private headers.
+add_library(vsplan_core_internal INTERFACE)
+target_link_libraries(vsplan_core_internal INTERFACE vsplan_core vsplan_core_geometry_internal
+  vsplan_core_estimation_internal vsplan_core_path_internal vsplan_core_scene_internal vsplan_core_certify_internal
+  vsplan_core_solvers_internal vsplan_core_planners_internal vsplan_core_sim_internal)
+add_library(vsplan::core_internal ALIAS vsplan_core_internal)

@@ -4,9 +4,9 @@
 
 #include "json_fields.h"
 #include "vsplan/api/estimate_codec.h"
-#include "vsplan/core/constraint_atoms.h"
-#include "vsplan/core/pbvs_motion.h"
-#include "vsplan/core/plan_samples.h"
+#include "vsplan/core/certify/constraint_atoms.h"
+#include "vsplan/core/path/sampled_motion.h"
+#include "vsplan/core/planners/plan_samples.h"
 #include "wire_objects.h"
 
 namespace vsplan::api {

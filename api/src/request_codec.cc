@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "json_fields.h"
-#include "vsplan/core/result.h"
+#include "vsplan/core/base/result.h"
 #include "wire_objects.h"
 
 namespace vsplan::api {

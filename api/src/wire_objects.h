@@ -8,7 +8,7 @@
 
 #include "json_fields.h"
 #include "vsplan/api/plan_request.h"
-#include "vsplan/core/camera.h"
+#include "vsplan/core/geometry/camera.h"
 
 namespace vsplan::api::internal {
 

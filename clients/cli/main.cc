@@ -27,8 +27,8 @@
 #include "vsplan/api/plan_conversion.h"
 #include "vsplan/api/request_codec.h"
 #include "vsplan/api/scenario_codec.h"
-#include "vsplan/core/plan_pipeline.h"
-#include "vsplan/core/pose_estimation.h"
+#include "vsplan/core/estimation/pose_estimation.h"
+#include "vsplan/core/planners/estimate_and_plan.h"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include "vsplan/api/plan_codec.h"
 #include "vsplan/api/plan_conversion.h"
 #include "vsplan/api/request_codec.h"
-#include "vsplan/core/plan_pipeline.h"
+#include "vsplan/core/planners/estimate_and_plan.h"
 
 namespace vsplan::service {
 
@@ -20,7 +20,8 @@ namespace {
 using nlohmann::json;
 
 std::string Failure(std::string_view code, const std::string& message) {
-  return json{{"ok", false}, {"code", code}, {"message", message}}.dump(-1, ' ', false, json::error_handler_t::replace) +
+  return json{{"ok", false}, {"code", code}, {"message", message}}.dump(-1, ' ', false,
+                                                                        json::error_handler_t::replace) +
          "\n";
 }
 

@@ -17,7 +17,7 @@
 
 #include "api_test_support.h"
 #include "vsplan/api/request_codec.h"
-#include "vsplan/core/pose_estimation.h"
+#include "vsplan/core/estimation/pose_estimation.h"
 
 namespace vsplan::api {
 namespace {

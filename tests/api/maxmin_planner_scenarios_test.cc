@@ -7,8 +7,8 @@
 #include "api_test_support.h"
 #include "vsplan/api/plan_conversion.h"
 #include "vsplan/api/scenario_codec.h"
-#include "vsplan/core/constraint_atoms.h"
-#include "vsplan/core/plan_pipeline.h"
+#include "vsplan/core/certify/constraint_atoms.h"
+#include "vsplan/core/planners/estimate_and_plan.h"
 
 namespace vsplan::api {
 namespace {

@@ -13,14 +13,15 @@
 #include <vector>
 
 #include "api_test_support.h"
+#include "pbvs_planner.h"
 #include "vsplan/api/plan_conversion.h"
 #include "vsplan/api/scenario_codec.h"
-#include "vsplan/core/pbvs_motion.h"
-#include "vsplan/core/pbvs_planner.h"
-#include "vsplan/core/planning_scene.h"
-#include "vsplan/core/pose_estimation.h"
-#include "vsplan/core/rotation.h"
-#include "vsplan/core/synthetic_scene.h"
+#include "vsplan/core/estimation/pose_estimation.h"
+#include "vsplan/core/geometry/rotation.h"
+#include "vsplan/core/path/sampled_motion.h"
+#include "vsplan/core/planners/estimate_and_plan.h"
+#include "vsplan/core/scene/planning_scene.h"
+#include "vsplan/core/sim/synthetic_scene.h"
 
 namespace vsplan::api {
 namespace {

@@ -31,7 +31,7 @@
 #include "vsplan/api/plan_codec.h"
 #include "vsplan/api/plan_conversion.h"
 #include "vsplan/api/scenario_codec.h"
-#include "vsplan/core/plan_pipeline.h"
+#include "vsplan/core/planners/estimate_and_plan.h"
 
 namespace vsplan::api {
 namespace {

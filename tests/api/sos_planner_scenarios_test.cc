@@ -9,12 +9,13 @@
 #include <string>
 
 #include "api_test_support.h"
+#include "sos_planner.h"
 #include "vsplan/api/plan_conversion.h"
 #include "vsplan/api/scenario_codec.h"
-#include "vsplan/core/constraint_atoms.h"
-#include "vsplan/core/planning_scene.h"
-#include "vsplan/core/pose_estimation.h"
-#include "vsplan/core/sos_planner.h"
+#include "vsplan/core/certify/constraint_atoms.h"
+#include "vsplan/core/estimation/pose_estimation.h"
+#include "vsplan/core/planners/estimate_and_plan.h"
+#include "vsplan/core/scene/planning_scene.h"
 
 namespace vsplan::api {
 namespace {

@@ -9,8 +9,8 @@
 #include <opencv2/calib3d.hpp>
 #include <vector>
 
-#include "vsplan/core/pose_estimation.h"
-#include "vsplan/core/synthetic_scene.h"
+#include "vsplan/core/estimation/pose_estimation.h"
+#include "vsplan/core/sim/synthetic_scene.h"
 
 namespace vsplan {
 namespace {

@@ -16,9 +16,9 @@
 #include "vsplan/api/plan_codec.h"
 #include "vsplan/api/plan_conversion.h"
 #include "vsplan/api/scenario_codec.h"
-#include "vsplan/core/path_certificate.h"
-#include "vsplan/core/plan_pipeline.h"
-#include "vsplan/core/planner.h"
+#include "vsplan/core/certify/path_certificate.h"
+#include "vsplan/core/planners/estimate_and_plan.h"
+#include "vsplan/core/planners/plan_camera_motion.h"
 
 namespace vsplan {
 namespace {

@@ -24,12 +24,12 @@
 #include <string>
 #include <vector>
 
-#include "vsplan/core/constraint_atoms.h"
-#include "vsplan/core/path_certificate.h"
-#include "vsplan/core/pbvs_planner.h"
-#include "vsplan/core/plan_pipeline.h"
-#include "vsplan/core/planner.h"
-#include "vsplan/core/synthetic_scene.h"
+#include "pbvs_planner.h"
+#include "vsplan/core/certify/constraint_atoms.h"
+#include "vsplan/core/certify/path_certificate.h"
+#include "vsplan/core/planners/estimate_and_plan.h"
+#include "vsplan/core/planners/plan_camera_motion.h"
+#include "vsplan/core/sim/synthetic_scene.h"
 
 namespace vsplan {
 namespace {

@@ -667,7 +667,7 @@ def check_examples(spec):
 def source_codes(source_root):
     """Every error code of core (ErrorCodeName) and of the api decoder (error_codes)."""
     codes = set()
-    error_code_h = os.path.join(source_root, "core/include/vsplan/core/error_code.h")
+    error_code_h = os.path.join(source_root, "core/base/include/vsplan/core/base/error_code.h")
     json_error_h = os.path.join(source_root, "api/include/vsplan/api/json_error.h")
     with open(error_code_h, encoding="utf-8") as file:
         codes |= set(re.findall(r'return "([a-z_]+)";', file.read())) - {"unknown"}

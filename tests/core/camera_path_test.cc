@@ -1,6 +1,6 @@
 // The polynomial camera path against closed forms and numerical derivatives.
 
-#include "vsplan/core/camera_path.h"
+#include "vsplan/core/path/camera_path.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <random>
 
-#include "vsplan/core/rotation.h"
+#include "vsplan/core/geometry/rotation.h"
 
 namespace vsplan {
 namespace {

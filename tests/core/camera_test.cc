@@ -1,7 +1,7 @@
 // UnifiedCamera against OpenCV's omnidir module (the external reference for
 // the Mei model), against numerical derivatives and against its own inverses.
 
-#include "vsplan/core/camera.h"
+#include "vsplan/core/geometry/camera.h"
 
 #include <gtest/gtest.h>
 

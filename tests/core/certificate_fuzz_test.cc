@@ -27,8 +27,8 @@
 #include <random>
 #include <string>
 
-#include "vsplan/core/constraint_atoms.h"
-#include "vsplan/core/rotation.h"
+#include "vsplan/core/certify/constraint_atoms.h"
+#include "vsplan/core/geometry/rotation.h"
 
 namespace vsplan {
 namespace {
@@ -288,13 +288,13 @@ TEST_P(CertificateFuzz, NoSampledValueBelowACertifiedLowerBound) {
     const Trial t = generator.Next();
     const std::vector<ConstraintAtom> atoms = BuildConstraintAtoms(t.scene, t.constraints);
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<PathMargin> minima = AtomMinima(t.path, t.scene, atoms);
+    const std::vector<AtomMinimum> minima = AtomMinima(t.path, t.scene, atoms);
     certify_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ASSERT_EQ(minima.size(), atoms.size());
     const std::vector<Real> sampled_minima = SampledMinima(t.path, t.scene, atoms);
     for (size_t a = 0; a < atoms.size(); ++a) {
       ++atoms_checked;
-      const PathMargin& m = minima[a];
+      const AtomMinimum& m = minima[a];
       ASSERT_LE(m.lower_bound, m.value) << "trial " << trial << " atom " << a;
       const Real sampled = sampled_minima[a];
       // (the level value - gap is rounded: a few ulps of the value on top)
@@ -342,8 +342,8 @@ TEST_P(CertificateFuzz, IntervalBranchAndBoundAgreesWithTheBernsteinProofs) {
   for (int trial = 0; trial < kTrialsPerFamily / 10; ++trial) {
     const Trial t = generator.Next();
     const std::vector<ConstraintAtom> atoms = BuildConstraintAtoms(t.scene, t.constraints);
-    const std::vector<PathMargin> proof = AtomMinima(t.path, t.scene, atoms);
-    const std::vector<PathMargin> boxes =
+    const std::vector<AtomMinimum> proof = AtomMinima(t.path, t.scene, atoms);
+    const std::vector<AtomMinimum> boxes =
         AtomMinima(t.path, t.scene, atoms, MinimumProofMethod::kIntervalBranchAndBound);
     const std::vector<Real> sampled = SampledMinima(t.path, t.scene, atoms);
     for (size_t a = 0; a < atoms.size(); ++a) {

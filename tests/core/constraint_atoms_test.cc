@@ -4,7 +4,7 @@
 // lens. (certificate_fuzz_test.cc does the same on 4 x 10^4 adversarial paths
 // in long double.)
 
-#include "vsplan/core/constraint_atoms.h"
+#include "vsplan/core/certify/constraint_atoms.h"
 
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 #include <cmath>
 #include <random>
 
-#include "vsplan/core/interval_minimum.h"
-#include "vsplan/core/path_certificate.h"
-#include "vsplan/core/rotation.h"
+#include "interval_minimum.h"
+#include "vsplan/core/certify/path_certificate.h"
+#include "vsplan/core/geometry/rotation.h"
 
 namespace vsplan {
 namespace {
@@ -133,7 +133,7 @@ TEST_P(ConstraintAtomsOnCamera, MinimaAreNeverUndercutByDenseSampling) {
     const PlanningScene scene = RandomScene(rng, GetParam());
     const std::vector<ConstraintAtom> atoms = BuildConstraintAtoms(scene, SomeConstraints());
     const CameraPath path = RandomPath(rng, scene, 2, 2 + trial % 2);
-    const std::vector<PathMargin> minima = AtomMinima(path, scene, atoms);
+    const std::vector<AtomMinimum> minima = AtomMinima(path, scene, atoms);
     ASSERT_EQ(minima.size(), atoms.size());
     for (size_t a = 0; a < atoms.size(); ++a) {
       double sampled = std::numeric_limits<double>::infinity();

@@ -5,7 +5,7 @@
 // long-double sampling for inclusion, closed-form derivatives, and
 // polynomials built from known roots.
 
-#include "vsplan/core/interval.h"
+#include "interval.h"
 
 #include <gtest/gtest.h>
 
@@ -13,9 +13,9 @@
 #include <limits>
 #include <random>
 
-#include "vsplan/core/dual.h"
-#include "vsplan/core/interval_polynomial.h"
-#include "vsplan/core/surd_positivity.h"
+#include "dual.h"
+#include "interval_polynomial.h"
+#include "surd_positivity.h"
 
 namespace vsplan {
 namespace {

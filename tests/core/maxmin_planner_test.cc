@@ -1,17 +1,17 @@
 // The max–min planner on synthetic scenes (ground truth known), its typed
 // outcomes and error codes, its determinism and its solver lock.
 
-#include "vsplan/core/maxmin_planner.h"
+#include "maxmin_planner.h"
 
 #include <gtest/gtest.h>
 
 #include <thread>
 
-#include "vsplan/core/constraint_atoms.h"
-#include "vsplan/core/plan_pipeline.h"
-#include "vsplan/core/planner.h"
-#include "vsplan/core/rotation.h"
-#include "vsplan/core/synthetic_scene.h"
+#include "vsplan/core/certify/constraint_atoms.h"
+#include "vsplan/core/geometry/rotation.h"
+#include "vsplan/core/planners/estimate_and_plan.h"
+#include "vsplan/core/planners/plan_camera_motion.h"
+#include "vsplan/core/sim/synthetic_scene.h"
 
 namespace vsplan {
 namespace {

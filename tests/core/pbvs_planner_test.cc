@@ -3,7 +3,7 @@
 // of the exact motion, the banded QP solver against known answers, and the
 // planner's outcomes and error paths.
 
-#include "vsplan/core/pbvs_planner.h"
+#include "pbvs_planner.h"
 
 #include <gtest/gtest.h>
 
@@ -14,9 +14,9 @@
 #include <random>
 #include <thread>
 
-#include "../../core/src/qp_banded.h"
-#include "vsplan/core/pbvs_motion.h"
-#include "vsplan/core/rotation.h"
+#include "qp_banded.h"
+#include "vsplan/core/geometry/rotation.h"
+#include "vsplan/core/path/sampled_motion.h"
 
 namespace vsplan {
 namespace {

@@ -2,7 +2,7 @@
 // evaluation; the certified minimum and roots on [0, 1] against closed forms
 // built from known roots (Ceres polynomial_test style) and dense sampling.
 
-#include "vsplan/core/polynomial.h"
+#include "vsplan/core/path/polynomial.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 #include <random>
 #include <vector>
 
-#include "vsplan/core/interval_minimum.h"
+#include "interval_minimum.h"
 
 namespace vsplan {
 namespace {
@@ -794,6 +794,19 @@ TEST(IntervalMinimumRootsTest, EveryCertainSampledSignChangeHoldsARoot) {
       previous_w = w;
     }
   }
+}
+
+TEST(MinimumOfRatio, KnownFunction) {
+  // ((w - 0.3)^2 + 1) / (1 + w): the derivative's numerator
+  // 2 (w - 0.3)(1 + w) - ((w - 0.3)^2 + 1) = w^2 + 2 w - 1.69 vanishes at
+  // w* = -1 + sqrt(2.69), inside [0, 1], where the ratio is smallest.
+  const Polynomial numerator(std::vector<double>{1.09, -0.6, 1.0});
+  const Polynomial denominator(std::vector<double>{1.0, 1.0});
+  const double w_star = -1.0 + std::sqrt(2.69);
+  const double expected = ((w_star - 0.3) * (w_star - 0.3) + 1.0) / (1.0 + w_star);
+  const RatioMinimum minimum = MinimumOfRatio(numerator, denominator);
+  EXPECT_NEAR(minimum.w, w_star, 1e-12);
+  EXPECT_NEAR(minimum.value, expected, 1e-14);
 }
 
 }  // namespace

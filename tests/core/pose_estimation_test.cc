@@ -1,7 +1,7 @@
 // Pose and structure estimation against the ground truth of synthetic scenes,
 // against OpenCV's essential-matrix pipeline, and every error code.
 
-#include "vsplan/core/pose_estimation.h"
+#include "vsplan/core/estimation/pose_estimation.h"
 
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 #include <random>
 #include <vector>
 
-#include "vsplan/core/rotation.h"
-#include "vsplan/core/synthetic_scene.h"
-#include "vsplan/core/two_view_refinement.h"
+#include "two_view_refinement.h"
+#include "vsplan/core/geometry/rotation.h"
+#include "vsplan/core/sim/synthetic_scene.h"
 
 namespace vsplan {
 namespace {

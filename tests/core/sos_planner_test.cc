@@ -2,11 +2,11 @@
 //
 // References the tests compare against, none of them the planner's own
 // arithmetic: polynomials with known Lukács forms; the exact minima of
-// path_margins.h (MinimumOfRatio) and constraint_atoms.h (AtomMinima,
+// interval_minimum.h (MinimumOfRatio) and constraint_atoms.h (AtomMinima,
 // EvaluateAtoms, the corrected pixel of Chesi (28)); the independent
 // certificate CertifyPath; dense sampling of the path.
 
-#include "vsplan/core/sos_planner.h"
+#include "sos_planner.h"
 
 #include <gtest/gtest.h>
 
@@ -16,11 +16,12 @@
 #include <random>
 #include <thread>
 
-#include "vsplan/core/constraint_atoms.h"
-#include "vsplan/core/path_certificate.h"
-#include "vsplan/core/path_margins.h"
-#include "vsplan/core/planning_scene.h"
-#include "vsplan/core/sos_gram.h"
+#include "interval_minimum.h"
+#include "sos_gram.h"
+#include "vsplan/core/certify/constraint_atoms.h"
+#include "vsplan/core/certify/path_certificate.h"
+#include "vsplan/core/planners/estimate_and_plan.h"
+#include "vsplan/core/scene/planning_scene.h"
 
 namespace vsplan {
 namespace {
@@ -234,7 +235,7 @@ TEST(SosPlannerTest, StraightLineFeasibleMarginIsTheExactMinimum) {
   const Result<Plan> plan = PlanSos(scene, constraints, SosOptions(1), &sos);
   ASSERT_TRUE(plan.ok()) << plan.error().message;
   const CameraPath line(scene.R_initial_desired, scene.t_initial_desired, 1, 1);
-  const std::vector<PathMargin> exact = AtomMinima(line, scene, BuildConstraintAtoms(scene, constraints));
+  const std::vector<AtomMinimum> exact = AtomMinima(line, scene, BuildConstraintAtoms(scene, constraints));
   EXPECT_EQ(plan->status, PlanStatus::kCertified);
   EXPECT_TRUE(EveryAtomHolds(CertifyAtoms(BuildConstraintAtoms(scene, constraints), exact)));
   EXPECT_GT(sos.margin, 0.0);
@@ -253,7 +254,7 @@ TEST(SosPlannerTest, StraightLineInfeasibleHasANegativeMarginAtTheBrokenAtom) {
   const Result<Plan> plan = PlanSos(scene, constraints, SosOptions(1), &sos);
   ASSERT_TRUE(plan.ok());
   const std::vector<ConstraintAtom> atoms = BuildConstraintAtoms(scene, constraints);
-  const std::vector<PathMargin> exact = AtomMinima(*plan->path, scene, atoms);
+  const std::vector<AtomMinimum> exact = AtomMinima(*plan->path, scene, atoms);
   EXPECT_EQ(plan->status, PlanStatus::kInfeasible);
   EXPECT_FALSE(EveryAtomHolds(CertifyAtoms(atoms, exact)));
   EXPECT_LT(sos.margin, 0.0);

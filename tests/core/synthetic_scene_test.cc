@@ -1,7 +1,7 @@
 // Rendering of synthetic scenes, the random scene generator, and the error
 // metrics used by the estimation tests.
 
-#include "vsplan/core/synthetic_scene.h"
+#include "vsplan/core/sim/synthetic_scene.h"
 
 #include <gtest/gtest.h>
 

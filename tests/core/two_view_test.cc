@@ -8,15 +8,15 @@
 #include <random>
 #include <vector>
 
-#include "vsplan/core/essential.h"
-#include "vsplan/core/homography.h"
-#include "vsplan/core/model_selection.h"
-#include "vsplan/core/ransac.h"
-#include "vsplan/core/rotation.h"
-#include "vsplan/core/rotation_only.h"
-#include "vsplan/core/synthetic_scene.h"
-#include "vsplan/core/two_view_geometry.h"
-#include "vsplan/core/two_view_refinement.h"
+#include "essential.h"
+#include "homography.h"
+#include "model_selection.h"
+#include "ransac.h"
+#include "rotation_only.h"
+#include "two_view_geometry.h"
+#include "two_view_refinement.h"
+#include "vsplan/core/geometry/rotation.h"
+#include "vsplan/core/sim/synthetic_scene.h"
 
 namespace vsplan {
 namespace {

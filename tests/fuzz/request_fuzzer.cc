@@ -12,8 +12,8 @@
 
 #include "vsplan/api/plan_conversion.h"
 #include "vsplan/api/request_codec.h"
-#include "vsplan/core/planner.h"
-#include "vsplan/core/planning_scene.h"
+#include "vsplan/core/planners/plan_camera_motion.h"
+#include "vsplan/core/scene/planning_scene.h"
 
 namespace {
 

@@ -22,7 +22,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "vsplan/core/pose_estimation.h"
+#include "vsplan/core/estimation/pose_estimation.h"
 
 namespace vsplan::api {
 

@@ -19,7 +19,7 @@
 #include <variant>
 #include <vector>
 
-#include "vsplan/core/result.h"
+#include "vsplan/core/base/result.h"
 
 namespace vsplan::api {
 

@@ -45,7 +45,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "vsplan/core/plan_pipeline.h"
+#include "vsplan/core/planners/estimate_and_plan.h"
 
 namespace vsplan::api {
 

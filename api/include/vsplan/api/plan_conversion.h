@@ -5,8 +5,8 @@
 #include <optional>
 
 #include "vsplan/api/plan_request.h"
-#include "vsplan/core/plan.h"
-#include "vsplan/core/plan_constraints.h"
+#include "vsplan/core/planners/plan.h"
+#include "vsplan/core/scene/plan_constraints.h"
 
 namespace vsplan::api {
 

@@ -10,8 +10,8 @@
 #include <optional>
 #include <vector>
 
-#include "vsplan/core/plan.h"
-#include "vsplan/core/pose_estimation.h"
+#include "vsplan/core/estimation/pose_estimation.h"
+#include "vsplan/core/planners/plan.h"
 
 namespace vsplan::api {
 

@@ -25,8 +25,8 @@
 
 #include "vsplan/api/json_error.h"
 #include "vsplan/api/plan_request.h"
-#include "vsplan/core/result.h"
-#include "vsplan/core/synthetic_scene.h"
+#include "vsplan/core/base/result.h"
+#include "vsplan/core/sim/synthetic_scene.h"
 
 namespace vsplan::api {
 

@@ -1,0 +1,34 @@
+#pragma once
+// The homography of a plane between the views, on bearings:
+// f_initial ~ H f_desired, H = R + t n^T / d for the plane n^T p_desired = d
+// (Chesi 2009 §3.3; Malis & Vargas 2007).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "two_view_geometry.h"
+
+namespace vsplan {
+
+// Normalized DLT (Hartley & Zisserman Alg. 4.2) on `indices` (>= 4). The
+// result is scaled so that its middle singular value is 1 and the points map
+// to their own rays (f_initial . H f_desired > 0 for most of them).
+std::vector<Eigen::Matrix3d> DltHomography(const std::vector<BearingPair>& pairs, const std::vector<int>& indices,
+                                           const Eigen::Matrix3d& conditioning_initial,
+                                           const Eigen::Matrix3d& conditioning_desired);
+
+// Symmetric transfer error as a distance in the joint image space (pixels):
+// half the root sum of squares of the angular transfer errors in the two
+// views, each times its px/rad scale.
+double HomographyTransferErrorPx(const Eigen::Matrix3d& H, const Eigen::Matrix3d& H_inverse, const BearingPair& pair);
+
+struct PlanarPose {
+  RelativePose pose;               // |t| = 1 (or 0 for no translation)
+  Eigen::Vector3d normal_desired;  // unit plane normal, desired frame
+};
+
+// The up to four decompositions of a calibrated homography (Malis–Vargas,
+// through OpenCV's decomposeHomographyMat with K = I).
+std::vector<PlanarPose> DecomposeHomography(const Eigen::Matrix3d& H);
+
+}  // namespace vsplan

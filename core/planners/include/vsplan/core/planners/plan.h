@@ -1,0 +1,67 @@
+#pragma once
+// A planned camera motion and how it was found (issue 3 §3): the typed result
+// every planner returns.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vsplan/core/certify/path_certificate.h"
+#include "vsplan/core/path/camera_path.h"
+#include "vsplan/core/path/sampled_motion.h"
+
+namespace vsplan {
+
+enum class PlannerMethod { kMaxMin, kSos, kPbvs };
+std::string_view PlannerMethodName(PlannerMethod method);  // "maxmin", "sos", "pbvs"
+
+enum class PlannerObjective {
+  kFeasible,   // stop as soon as every constraint holds with its margin
+  kMaxMargin,  // maximize the smallest normalized slack
+};
+
+inline constexpr int kMaxPathDegree = 4;
+inline constexpr int kMaxHorizonSteps = 1000;
+
+struct PlannerOptions {
+  PlannerMethod method = PlannerMethod::kMaxMin;
+  int rotation_degree = 2;     // sigma, 1..kMaxPathDegree
+  int translation_degree = 2;  // tau, 1..kMaxPathDegree
+  PlannerObjective objective = PlannerObjective::kMaxMargin;
+  double time_limit_ms = 1000.0;  // wall-clock budget of the whole planning call
+  double sample_period_s = 0.02;  // PBVS: Ts of Wang (20)
+  int horizon_steps = 50;         // PBVS: N of Wang (24)
+};
+
+enum class PlanStatus {
+  kCertified,     // every constraint holds with its margin on the whole path
+  kInfeasible,    // the best path found breaks a constraint (certificate.binding)
+  kSolverFailed,  // the solver stopped with an error (solver.status)
+  kTimeLimit,     // the time limit ran out before a certified path was found
+};
+std::string_view PlanStatusName(PlanStatus status);  // "certified", "infeasible", "solver_failed", "time_limit"
+
+struct SolverReport {
+  std::string name;    // "ipopt", "csdp", "pbvs-qp"
+  std::string status;  // the solver's own status word
+  int iterations = 0;  // solver iterations, summed over solves
+  int solves = 0;      // solver calls (active-set rounds, bisection steps, horizons)
+};
+
+struct Plan {
+  PlanStatus status = PlanStatus::kInfeasible;
+  PlannerMethod method = PlannerMethod::kMaxMin;
+  // The polynomial path (maxmin, sos) or the sampled motion (pbvs).
+  std::optional<CameraPath> path;
+  std::optional<SampledMotion> motion;
+  PathCertificate certificate;
+  SolverReport solver;
+  // sos only: the smallest eigenvalue of any Gram matrix and the largest
+  // coefficient-matching residual of the SOS identities.
+  std::optional<double> sos_min_gram_eigenvalue;
+  std::optional<double> sos_max_residual;
+  double planning_ms = 0.0;
+  double certification_ms = 0.0;
+};
+
+}  // namespace vsplan

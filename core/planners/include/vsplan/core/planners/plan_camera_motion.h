@@ -1,0 +1,27 @@
+#pragma once
+// The planning entry point: validates the options against the scene, then runs
+// the planner chosen by options.method (maxmin_planner.h, sos_planner.h,
+// pbvs_planner.h). Every planner returns a typed Plan (plan.h) whose
+// certificate is computed independently of the planner (path_certificate.h).
+//
+// Thread-safety: safe to call concurrently; the Ipopt and CSDP solves inside
+// are serialized by the locks of solver_lock.h.
+
+#include <optional>
+
+#include "vsplan/core/base/result.h"
+#include "vsplan/core/planners/plan.h"
+#include "vsplan/core/scene/plan_constraints.h"
+#include "vsplan/core/scene/planning_scene.h"
+
+namespace vsplan {
+
+// invalid_planner_options: a degree outside 1..kMaxPathDegree, a
+// non-positive or non-finite time limit or sample period, a horizon outside
+// 1..kMaxHorizonSteps.
+std::optional<Error> ValidatePlannerOptions(const PlannerOptions& options);
+
+Result<Plan> PlanCameraMotion(const PlanningScene& scene, const PlanConstraints& constraints,
+                              const PlannerOptions& options);
+
+}  // namespace vsplan

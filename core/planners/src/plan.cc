@@ -1,0 +1,31 @@
+#include "vsplan/core/planners/plan.h"
+
+namespace vsplan {
+
+std::string_view PlannerMethodName(PlannerMethod method) {
+  switch (method) {
+    case PlannerMethod::kMaxMin:
+      return "maxmin";
+    case PlannerMethod::kSos:
+      return "sos";
+    case PlannerMethod::kPbvs:
+      return "pbvs";
+  }
+  return "unknown";
+}
+
+std::string_view PlanStatusName(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kCertified:
+      return "certified";
+    case PlanStatus::kInfeasible:
+      return "infeasible";
+    case PlanStatus::kSolverFailed:
+      return "solver_failed";
+    case PlanStatus::kTimeLimit:
+      return "time_limit";
+  }
+  return "unknown";
+}
+
+}  // namespace vsplan

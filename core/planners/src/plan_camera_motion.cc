@@ -1,0 +1,49 @@
+#include "vsplan/core/planners/plan_camera_motion.h"
+
+#include <cmath>
+#include <string>
+
+#include "maxmin_planner.h"
+#include "pbvs_planner.h"
+#include "sos_planner.h"
+
+namespace vsplan {
+
+namespace {
+
+Error InvalidOptions(const std::string& message) { return {ErrorCode::kInvalidPlannerOptions, message}; }
+
+bool IsPositive(double value) { return std::isfinite(value) && value > 0.0; }
+
+}  // namespace
+
+std::optional<Error> ValidatePlannerOptions(const PlannerOptions& options) {
+  for (const auto& [name, degree] : {std::pair{"rotation_degree", options.rotation_degree},
+                                     std::pair{"translation_degree", options.translation_degree}}) {
+    if (degree < 1 || degree > kMaxPathDegree)
+      return InvalidOptions(std::string(name) + " must be in 1.." + std::to_string(kMaxPathDegree) + ", got " +
+                            std::to_string(degree));
+  }
+  if (!IsPositive(options.time_limit_ms)) return InvalidOptions("time_limit_ms must be a finite number > 0");
+  if (!IsPositive(options.sample_period_s)) return InvalidOptions("sample_period_s must be a finite number > 0");
+  if (options.horizon_steps < 1 || options.horizon_steps > kMaxHorizonSteps)
+    return InvalidOptions("horizon_steps must be in 1.." + std::to_string(kMaxHorizonSteps));
+  return std::nullopt;
+}
+
+Result<Plan> PlanCameraMotion(const PlanningScene& scene, const PlanConstraints& constraints,
+                              const PlannerOptions& options) {
+  if (std::optional<Error> error = ValidatePlanConstraints(scene, constraints)) return *error;
+  if (std::optional<Error> error = ValidatePlannerOptions(options)) return *error;
+  switch (options.method) {
+    case PlannerMethod::kMaxMin:
+      return PlanMaxMin(scene, constraints, options);
+    case PlannerMethod::kSos:
+      return PlanSos(scene, constraints, options);
+    case PlannerMethod::kPbvs:
+      return PlanPbvs(scene, constraints, options);
+  }
+  return Error{ErrorCode::kInvalidPlannerOptions, "unknown planner method"};
+}
+
+}  // namespace vsplan
