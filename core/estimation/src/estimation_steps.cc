@@ -1,0 +1,44 @@
+#include "estimation_steps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "two_view_refinement.h"
+
+namespace vsplan {
+
+Error MakeError(ErrorCode code, std::string message) { return Error{code, std::move(message)}; }
+
+std::vector<int> InlierIndices(const std::vector<bool>& inliers) {
+  std::vector<int> indices;
+  for (size_t i = 0; i < inliers.size(); ++i) {
+    if (inliers[i]) indices.push_back(static_cast<int>(i));
+  }
+  return indices;
+}
+
+RansacOptions ToRansacOptions(const EstimationOptions& options, double threshold_px) {
+  return {threshold_px, options.ransac_confidence, options.ransac_max_iterations, options.ransac_seed};
+}
+
+Rms ReprojectionRms(const UnifiedCamera& camera, const EstimationProblem& problem, const Eigen::Matrix3d& R,
+                    const Eigen::Vector3d& t, const std::vector<Eigen::Vector3d>& points,
+                    const std::vector<int>& indices) {
+  Rms rms;
+  for (int j : indices) {
+    const Eigen::Vector4d r =
+        TwoViewResidual(camera, R, t, points[j], problem.pixels_initial[j], problem.pixels_desired[j]);
+    rms.initial += r.head<2>().squaredNorm();
+    rms.desired += r.tail<2>().squaredNorm();
+  }
+  const double n = std::max<double>(1.0, static_cast<double>(indices.size()));
+  return {std::sqrt(rms.initial / n), std::sqrt(rms.desired / n)};
+}
+
+void FillInliers(const std::vector<bool>& inliers, RelativePoseEstimate* estimate) {
+  estimate->inliers = inliers;
+  estimate->num_inliers = static_cast<int>(std::count(inliers.begin(), inliers.end(), true));
+}
+
+}  // namespace vsplan

@@ -1,0 +1,44 @@
+#pragma once
+// The steps that the two-view estimator (two_view_estimation.cc) and the
+// target-model estimator (target_model_estimation.cc) share, and the two
+// estimators themselves, behind EstimateRelativePose (pose_estimation.h).
+
+#include <string>
+#include <vector>
+
+#include "ransac.h"
+#include "vsplan/core/base/result.h"
+#include "vsplan/core/estimation/pose_estimation.h"
+#include "vsplan/core/geometry/camera.h"
+
+namespace vsplan {
+
+// A model must explain at least this share of the correspondences: random
+// matches fit a minimal sample and a few more, never half of them.
+inline constexpr double kMinInlierShare = 0.5;
+
+Error MakeError(ErrorCode code, std::string message);
+
+// The indices of the true entries.
+std::vector<int> InlierIndices(const std::vector<bool>& inliers);
+
+RansacOptions ToRansacOptions(const EstimationOptions& options, double threshold_px);
+
+// Root-mean-square pixel reprojection error of the points `indices` in each view.
+struct Rms {
+  double initial = 0.0;
+  double desired = 0.0;
+};
+Rms ReprojectionRms(const UnifiedCamera& camera, const EstimationProblem& problem, const Eigen::Matrix3d& R,
+                    const Eigen::Vector3d& t, const std::vector<Eigen::Vector3d>& points,
+                    const std::vector<int>& indices);
+
+void FillInliers(const std::vector<bool>& inliers, RelativePoseEstimate* estimate);
+
+// The estimators, for a validated problem (ValidateEstimationProblem).
+Result<RelativePoseEstimate> EstimateFromTwoViews(const UnifiedCamera& camera, const EstimationProblem& problem,
+                                                  const EstimationOptions& options);
+Result<RelativePoseEstimate> EstimateFromTargetModel(const UnifiedCamera& camera, const EstimationProblem& problem,
+                                                     const EstimationOptions& options);
+
+}  // namespace vsplan

@@ -1,0 +1,103 @@
+// ValidateEstimationProblem (pose_estimation.h): every field named in the
+// message, before any estimation.
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdint>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "estimation_steps.h"
+#include "vsplan/core/estimation/pose_estimation.h"
+
+namespace vsplan {
+
+namespace {
+
+// A correspondence repeats when a pixel of either view repeats to this
+// resolution: two target points do not image onto one pixel centre.
+constexpr double kDuplicateResolutionPx = 1e-6;
+
+std::string ViewName(int view) { return view == 0 ? "initial" : "desired"; }
+
+std::optional<Error> ValidatePixel(const UnifiedCamera& camera, const Eigen::Vector2d& pixel, int index, int view) {
+  const std::string where = "correspondence " + std::to_string(index) + " (" + ViewName(view) + ")";
+  if (!pixel.allFinite()) return MakeError(ErrorCode::kNonFinitePixel, where + " has a non-finite pixel");
+  if (!camera.IsInImage(pixel)) {
+    return MakeError(ErrorCode::kPixelOutOfImage, where + " pixel (" + std::to_string(pixel.x()) + ", " +
+                                                      std::to_string(pixel.y()) + ") is outside the " +
+                                                      std::to_string(camera.intrinsics().width) + "x" +
+                                                      std::to_string(camera.intrinsics().height) + " image");
+  }
+  if (!camera.BackProject(pixel)) {
+    return MakeError(ErrorCode::kPixelNotBackProjectable,
+                     where + " pixel lies outside the image disk of xi = " + std::to_string(camera.xi()));
+  }
+  return std::nullopt;
+}
+
+std::optional<Error> FindDuplicate(const std::vector<Eigen::Vector2d>& pixels, int view) {
+  std::set<std::pair<std::int64_t, std::int64_t>> seen;
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    const auto key = std::make_pair(std::llround(pixels[i].x() / kDuplicateResolutionPx),
+                                    std::llround(pixels[i].y() / kDuplicateResolutionPx));
+    if (!seen.insert(key).second) {
+      return MakeError(ErrorCode::kDuplicateCorrespondence,
+                       "correspondence " + std::to_string(i) + " repeats an earlier " + ViewName(view) + " pixel");
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Error> ValidateTargetModel(const std::vector<Eigen::Vector3d>& model, size_t correspondences) {
+  if (model.size() != correspondences) {
+    return MakeError(ErrorCode::kTargetModelSizeMismatch, "target_model has " + std::to_string(model.size()) +
+                                                              " points but there are " +
+                                                              std::to_string(correspondences) + " correspondences");
+  }
+  for (size_t i = 0; i < model.size(); ++i) {
+    if (!model[i].allFinite()) {
+      return MakeError(ErrorCode::kInvalidTargetModel, "target_model point " + std::to_string(i) + " is not finite");
+    }
+  }
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : model) centroid += p / static_cast<double>(model.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : model) scatter += (p - centroid) * (p - centroid).transpose();
+  const Eigen::Vector3d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvalues();
+  if (!(spread(1) > 1e-12 * spread(2)) || !(spread(2) > 0.0)) {
+    return MakeError(ErrorCode::kInvalidTargetModel, "target_model points are collinear or coincide");
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Error> ValidateEstimationProblem(const EstimationProblem& problem) {
+  if (const auto message = ValidateIntrinsics(problem.camera)) return MakeError(ErrorCode::kInvalidCamera, *message);
+  VSPLAN_CHECK(problem.pixels_initial.size() == problem.pixels_desired.size());
+  const int n = static_cast<int>(problem.pixels_initial.size());
+  const int minimum = problem.target_model_desired_m ? kMinCorrespondencesPnp : kMinCorrespondencesPlanar;
+  if (n < minimum) {
+    return MakeError(ErrorCode::kTooFewCorrespondences,
+                     std::to_string(n) + " correspondences given; at least " + std::to_string(minimum) +
+                         " are needed (4 for a planar target or a known target model, 8 for a general scene)");
+  }
+  const UnifiedCamera camera(problem.camera);
+  for (int i = 0; i < n; ++i) {
+    if (auto error = ValidatePixel(camera, problem.pixels_initial[i], i, 0)) return error;
+    if (auto error = ValidatePixel(camera, problem.pixels_desired[i], i, 1)) return error;
+  }
+  if (auto error = FindDuplicate(problem.pixels_initial, 0)) return error;
+  if (auto error = FindDuplicate(problem.pixels_desired, 1)) return error;
+  if (problem.target_model_desired_m) {
+    if (auto error = ValidateTargetModel(*problem.target_model_desired_m, problem.pixels_initial.size())) return error;
+  }
+  if (problem.camera_distance_m && (!std::isfinite(*problem.camera_distance_m) || *problem.camera_distance_m <= 0.0)) {
+    return MakeError(ErrorCode::kInvalidScale, "scale.distance_m must be a finite positive number of metres");
+  }
+  return std::nullopt;
+}
+
+}  // namespace vsplan
