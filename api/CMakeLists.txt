@@ -1,6 +1,7 @@
 # vsplan_api: the wire contract (JSON codecs between the wire and core types).
 add_library(vsplan_api
   src/json_error.cc
+  src/error_status.cc
   src/json_fields.cc
   src/json_parse.cc
   src/camera_codec.cc

@@ -11,9 +11,9 @@ internal::Json WriteError(const ApiError& error) {
 
 }  // namespace
 
-ApiError ApiErrorFromCore(const Error& error, std::string pointer) {
-  std::string message = pointer.empty() ? error.message : pointer + ": " + error.message;
-  return ApiError{std::string(ErrorCodeName(error.code)), std::move(pointer), std::move(message)};
+ApiError ApiErrorFromCore(const Error& error) {
+  std::string message = error.field.empty() ? error.message : error.field + ": " + error.message;
+  return ApiError{std::string(ErrorCodeName(error.code)), error.field, std::move(message)};
 }
 
 nlohmann::json EncodeApiErrors(const std::vector<ApiError>& errors) {
@@ -26,6 +26,7 @@ nlohmann::json EncodeApiErrors(const std::vector<ApiError>& errors) {
 }
 
 nlohmann::json EncodeCoreError(const Error& error) {
+  if (!error.field.empty()) return EncodeApiErrors({ApiErrorFromCore(error)});
   return {{"code", std::string(ErrorCodeName(error.code))}, {"message", error.message}};
 }
 

@@ -53,37 +53,6 @@ std::optional<PlanRequest> ReadPlanRequest(const Field& body) {
   return checkpoint.Checked(std::move(request));
 }
 
-// Core names a correspondence "correspondence <i> (<view>) ..." or
-// "correspondence <i> ...": point at it when the message does, else at the
-// array.
-std::string PointerOfCorrespondence(const std::string& message) {
-  int index = -1;
-  char view[8] = {};
-  const int matched = std::sscanf(message.c_str(), "correspondence %d (%7[a-z])", &index, view);
-  if (matched < 1 || index < 0) return "/correspondences";
-  std::string pointer = "/correspondences/" + std::to_string(index);
-  const std::string_view view_name(view);
-  if (matched == 2 && (view_name == "initial" || view_name == "desired")) {
-    pointer.append("/").append(view_name);
-  }
-  return pointer;
-}
-
-// The request field that a core validation error is about.
-std::string PointerOfCoreError(const Error& error) {
-  switch (error.code) {
-    case ErrorCode::kInvalidCamera:
-      return "/camera";
-    case ErrorCode::kInvalidScale:
-      return "/scale/distance_m";
-    case ErrorCode::kTargetModelSizeMismatch:
-    case ErrorCode::kInvalidTargetModel:
-      return "/target_model";
-    default:
-      return PointerOfCorrespondence(error.message);
-  }
-}
-
 }  // namespace
 
 std::optional<double> ReadScale(const Field& field) {
@@ -107,7 +76,7 @@ ApiResult<PlanRequest> DecodePlanRequest(const nlohmann::json& body) {
   ApiResult<PlanRequest> request = internal::ReadDocument<PlanRequest>(body, internal::ReadPlanRequest);
   if (!request.ok()) return request;
   if (const std::optional<Error> error = ValidateEstimationProblem(request.value().problem)) {
-    return std::vector<ApiError>{ApiErrorFromCore(*error, internal::PointerOfCoreError(*error))};
+    return std::vector<ApiError>{ApiErrorFromCore(*error)};
   }
   return request;
 }

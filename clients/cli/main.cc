@@ -21,6 +21,7 @@
 
 #include "remote_plan.h"
 #include "show_command.h"
+#include "vsplan/api/error_status.h"
 #include "vsplan/api/estimate_codec.h"
 #include "vsplan/api/json_error.h"
 #include "vsplan/api/plan_codec.h"
@@ -32,15 +33,8 @@
 
 namespace {
 
-enum ExitCode : int {
-  kOk = 0,
-  kIoError = 1,
-  kUsageError = 2,
-  kInvalidInput = 3,
-  kCoreFailure = 4,
-  kNotCertified = 5,
-  kServerUnreachable = 6
-};
+using vsplan::api::CliExit;
+constexpr int kOk = static_cast<int>(CliExit::kOk);
 
 constexpr std::string_view kUsage =
     "usage: vsplan <command> [arguments]\n"
@@ -67,9 +61,9 @@ void PrintJson(std::ostream& out, const nlohmann::json& value) {
   out << value.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
 }
 
-int Fail(ExitCode code, const nlohmann::json& body) {
+int Fail(CliExit code, const nlohmann::json& body) {
   PrintJson(std::cerr, body);
-  return code;
+  return static_cast<int>(code);
 }
 
 // The whole file, or standard input for "-"; nullopt when it cannot be read.
@@ -87,16 +81,16 @@ std::optional<std::string> ReadInput(const std::string& path) {
 }
 
 int FailToRead(const std::string& path) {
-  return Fail(kIoError, {{"code", "io_error"}, {"message", "cannot read " + path}});
+  return Fail(CliExit::kIoError, {{"code", "io_error"}, {"message", "cannot read " + path}});
 }
 
 int RunSynth(const std::string& scenario_path) {
   const std::optional<std::string> text = ReadInput(scenario_path);
   if (!text) return FailToRead(scenario_path);
   const vsplan::api::ApiResult<vsplan::api::Scenario> scenario = vsplan::api::ParseScenario(*text);
-  if (!scenario.ok()) return Fail(kInvalidInput, vsplan::api::EncodeApiErrors(scenario.errors()));
+  if (!scenario.ok()) return Fail(CliExit::kInvalidInput, vsplan::api::EncodeApiErrors(scenario.errors()));
   const vsplan::Result<vsplan::api::PlanRequest> request = vsplan::api::RenderPlanRequest(scenario.value());
-  if (!request.ok()) return Fail(kCoreFailure, vsplan::api::EncodeCoreError(request.error()));
+  if (!request.ok()) return Fail(CliExit::kEstimationFailed, vsplan::api::EncodeCoreError(request.error()));
   PrintJson(std::cout, vsplan::api::EncodePlanRequest(request.value()));
   return kOk;
 }
@@ -105,23 +99,16 @@ int RunEstimate(const std::string& request_path) {
   const std::optional<std::string> text = ReadInput(request_path);
   if (!text) return FailToRead(request_path);
   const vsplan::api::ApiResult<vsplan::api::PlanRequest> request = vsplan::api::ParsePlanRequest(*text);
-  if (!request.ok()) return Fail(kInvalidInput, vsplan::api::EncodeApiErrors(request.errors()));
+  if (!request.ok()) return Fail(CliExit::kInvalidInput, vsplan::api::EncodeApiErrors(request.errors()));
   const vsplan::Result<vsplan::RelativePoseEstimate> estimate = vsplan::EstimateRelativePose(request.value().problem);
-  if (!estimate.ok()) return Fail(kCoreFailure, vsplan::api::EncodeCoreError(estimate.error()));
+  if (!estimate.ok()) return Fail(CliExit::kEstimationFailed, vsplan::api::EncodeCoreError(estimate.error()));
   PrintJson(std::cout, vsplan::api::EncodeEstimate(estimate.value()));
   return kOk;
 }
 
 int FailUsage(std::string_view problem) {
   std::cerr << "vsplan: " << problem << "\n\n" << kUsage;
-  return kUsageError;
-}
-
-// Errors that say the request cannot be planned as asked (exit 3) rather
-// than that estimation failed on the data (exit 4).
-bool IsRequestError(vsplan::ErrorCode code) {
-  return code == vsplan::ErrorCode::kScaleRequired || code == vsplan::ErrorCode::kInvalidConstraint ||
-         code == vsplan::ErrorCode::kInvalidPlannerOptions || code == vsplan::ErrorCode::kMethodUnsupported;
+  return static_cast<int>(CliExit::kUsageError);
 }
 
 struct PlanArguments {
@@ -177,29 +164,23 @@ int WriteOutput(const std::optional<std::string>& out_path, const nlohmann::json
   std::ofstream file(*out_path, std::ios::binary);
   PrintJson(file, body);
   file.close();
-  if (!file) return Fail(kIoError, {{"code", "io_error"}, {"message", "cannot write " + *out_path}});
+  if (!file) return Fail(CliExit::kIoError, {{"code", "io_error"}, {"message", "cannot write " + *out_path}});
   return kOk;
 }
 
 // The server's problem codes that mean the plan was computed but not certified.
-bool IsNotCertifiedCode(const std::string& code) {
-  return code == "infeasible" || code == "time_limit" || code == "solver_failed";
-}
-
 int RunRemotePlan(const PlanArguments& arguments, const std::string& request_text) {
   std::string error;
   const std::optional<vsplan::cli::RemoteAnswer> answer =
       vsplan::cli::PostPlan(*arguments.server_url, request_text, &error);
-  if (!answer) return Fail(kServerUnreachable, {{"code", "server_unreachable"}, {"message", error}});
+  if (!answer) return Fail(CliExit::kServerFailed, {{"code", "server_unreachable"}, {"message", error}});
   const nlohmann::json body = nlohmann::json::parse(answer->body, nullptr, false);
-  if (answer->status == 201 && body.is_object()) return WriteOutput(arguments.out_path, body);
-  const std::string code = body.is_object() ? body.value("code", "") : "";
-  if (answer->status >= 500 || !body.is_object())
-    return Fail(kServerUnreachable, body.is_object() ? body : nlohmann::json{{"code", "server_error"}});
-  if (answer->status == 422 && IsNotCertifiedCode(code)) return Fail(kNotCertified, body);
-  const bool request_error = answer->status == 400 || answer->status == 413 || answer->status == 415 ||
-                             code == "scale_required" || code == "method_unsupported";
-  return Fail(request_error ? kInvalidInput : kCoreFailure, body);
+  if (!body.is_object()) return Fail(CliExit::kServerFailed, {{"code", "server_error"}});
+  if (answer->status == 201) return WriteOutput(arguments.out_path, body);
+  const auto text = [&body](const char* key) {
+    return body.contains(key) && body[key].is_string() ? body[key].get<std::string>() : "";
+  };
+  return Fail(vsplan::api::CliExitOfHttpAnswer(answer->status, text("code"), text("field")), body);
 }
 
 int RunPlan(const PlanArguments& arguments) {
@@ -207,17 +188,14 @@ int RunPlan(const PlanArguments& arguments) {
   if (!text) return FailToRead(arguments.request_path);
   if (arguments.server_url) return RunRemotePlan(arguments, *text);
   const vsplan::api::ApiResult<vsplan::api::PlanRequest> request = vsplan::api::ParsePlanRequest(*text);
-  if (!request.ok()) return Fail(kInvalidInput, vsplan::api::EncodeApiErrors(request.errors()));
+  if (!request.ok()) return Fail(CliExit::kInvalidInput, vsplan::api::EncodeApiErrors(request.errors()));
   const vsplan::Result<vsplan::PlanningRun> run =
       vsplan::EstimateAndPlan(request.value().problem, vsplan::api::ToPlanConstraints(request.value().constraints),
                               vsplan::api::ToPlannerOptions(request.value().planner));
-  if (!run.ok()) {
-    return Fail(IsRequestError(run.error().code) ? kInvalidInput : kCoreFailure,
-                vsplan::api::EncodeCoreError(run.error()));
-  }
+  if (!run.ok()) return Fail(vsplan::api::CliExitOf(run.error()), vsplan::api::EncodeCoreError(run.error()));
   const int written = WriteOutput(arguments.out_path, vsplan::api::EncodePlan(run.value(), arguments.samples));
   if (written != kOk) return written;
-  return run.value().plan.status == vsplan::PlanStatus::kCertified ? kOk : kNotCertified;
+  return run.value().plan.status == vsplan::PlanStatus::kCertified ? kOk : static_cast<int>(CliExit::kNotCertified);
 }
 
 }  // namespace
@@ -232,7 +210,7 @@ int main(int argc, char** argv) {
   if (command == "show") return RunShow(argc, argv);
   if (command == "plan") {
     const std::optional<PlanArguments> arguments = ParsePlanArguments(argc, argv);
-    return arguments ? RunPlan(*arguments) : kUsageError;
+    return arguments ? RunPlan(*arguments) : static_cast<int>(CliExit::kUsageError);
   }
   if (command != "synth" && command != "estimate") return FailUsage("unknown command " + command);
   if (argc != 3) return FailUsage(command + " takes exactly one file argument");

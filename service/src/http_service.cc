@@ -55,30 +55,22 @@ bool IsJsonContentType(const std::string& content_type) {
   return media == "application/json";
 }
 
-// Core's planning-option and constraint messages start with the field's name
-// ("image_margin_px must ...", "obstacles[2] needs ..."): point at it.
-std::string FieldOfCoreMessage(const std::string& object, const std::string& message) {
-  static const std::regex name("^([a-z_]+)(?:\\[([0-9]+)\\])?");
-  std::smatch match;
-  if (!std::regex_search(message, match, name)) return object;
-  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on a + "/" + b here.
-  std::string pointer = object;
-  pointer.append("/").append(match[1].str());
-  if (match[2].matched) pointer.append("/").append(match[2].str());
-  return pointer;
-}
-
 // A 400 about one field, with the `errors` list every 400 of POST /v1/plans has.
 Problem FieldProblem(const std::string& code, const std::string& message, const std::string& field) {
   return {
       400, code, message, field, {{"errors", json::array({{{"code", code}, {"field", field}, {"message", message}}})}}};
 }
 
-Problem ProblemOfWorkerError(const std::string& code, const std::string& message) {
-  if (code == "invalid_constraint") return FieldProblem(code, message, FieldOfCoreMessage("/constraints", message));
-  if (code == "invalid_planner_options") return FieldProblem(code, message, FieldOfCoreMessage("/planner", message));
-  if (code == "internal_error") return {500, code, message, ""};
-  return {422, code, message, ""};
+// The problem of a worker's failure header, with the status and field the
+// worker mapped (api/error_status.h): a 400 about a field carries the
+// `errors` list and a message prefixed with the field, as the decoder's do.
+Problem ProblemOfWorkerError(const json& header) {
+  const int status = header.value("http_status", 500);
+  const std::string code = header.value("code", "internal_error");
+  const std::string message = header.value("message", "");
+  const std::string field = header.value("field", "");
+  if (status == 400 && !field.empty()) return FieldProblem(code, field + ": " + message, field);
+  return {status, code, message, field};
 }
 
 Problem ProblemOfDecodeErrors(const std::vector<api::ApiError>& errors) {
@@ -203,10 +195,11 @@ void HttpService::AnswerWorker(const std::string& answer, httplib::Response& res
     return;
   }
   if (!header.value("ok", false)) {
-    Fail(response, ProblemOfWorkerError(header.value("code", "internal_error"), header.value("message", "")));
+    Fail(response, ProblemOfWorkerError(header));
     return;
   }
-  metrics_.RecordPlan(header.value("status", ""), header.value("method", ""), header.value("planning_ms", 0.0) / 1000.0);
+  metrics_.RecordPlan(header.value("status", ""), header.value("method", ""),
+                      header.value("planning_ms", 0.0) / 1000.0);
   if (!header.value("certified", false)) {
     const std::string status = header.value("status", "infeasible");
     // "status" is the problem's HTTP status (RFC 9457); the plan's is "plan_status".

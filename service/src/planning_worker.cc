@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "frame_io.h"
+#include "vsplan/api/error_status.h"
 #include "vsplan/api/json_error.h"
 #include "vsplan/api/plan_codec.h"
 #include "vsplan/api/plan_conversion.h"
@@ -19,9 +20,10 @@ namespace {
 
 using nlohmann::json;
 
-std::string Failure(std::string_view code, const std::string& message) {
-  return json{{"ok", false}, {"code", code}, {"message", message}}.dump(-1, ' ', false,
-                                                                        json::error_handler_t::replace) +
+// A failure header: the problem's HTTP status, code, message and field.
+std::string Failure(int status, std::string_view code, const std::string& message, const std::string& field = "") {
+  return json{{"ok", false}, {"http_status", status}, {"code", code}, {"message", message}, {"field", field}}.dump(
+             -1, ' ', false, json::error_handler_t::replace) +
          "\n";
 }
 
@@ -34,17 +36,23 @@ void MaybeInjectCrash(PlannerMethod method) {
 
 std::string AnswerPlanRequest(const std::string& request_frame) {
   const std::size_t newline = request_frame.find('\n');
-  if (newline == std::string::npos) return Failure("internal_error", "malformed worker frame");
+  if (newline == std::string::npos) return Failure(500, "internal_error", "malformed worker frame");
   const double budget_ms = std::strtod(request_frame.substr(0, newline).c_str(), nullptr);
   const api::ApiResult<api::PlanRequest> request =
       api::ParsePlanRequest(std::string_view(request_frame).substr(newline + 1));
-  if (!request.ok()) return Failure(request.errors().front().code, request.errors().front().message);
+  if (!request.ok()) {
+    const api::ApiError& first = request.errors().front();
+    return Failure(400, first.code, first.message, first.pointer);
+  }
   PlannerOptions options = api::ToPlannerOptions(request.value().planner);
   if (budget_ms > 0.0) options.time_limit_ms = std::min(options.time_limit_ms, std::max(1.0, budget_ms));
   MaybeInjectCrash(options.method);
   const Result<PlanningRun> run =
       EstimateAndPlan(request.value().problem, api::ToPlanConstraints(request.value().constraints), options);
-  if (!run.ok()) return Failure(ErrorCodeName(run.error().code), run.error().message);
+  if (!run.ok()) {
+    const Error& error = run.error();
+    return Failure(api::HttpStatusOf(error), ErrorCodeName(error.code), error.message, error.field);
+  }
   const Plan& plan = run.value().plan;
   json encoded = api::EncodePlan(run.value());
   json header = {{"ok", true},

@@ -20,6 +20,7 @@
 #include "vsplan/core/geometry/rotation.h"
 #include "vsplan/core/path/sampled_motion.h"
 #include "vsplan/core/planners/estimate_and_plan.h"
+#include "vsplan/core/planners/plan_camera_motion.h"
 #include "vsplan/core/scene/planning_scene.h"
 #include "vsplan/core/sim/synthetic_scene.h"
 
@@ -206,8 +207,9 @@ TEST(PbvsOnWangScenario, WithoutTheTargetModelPbvsIsUnsupported) {
   const Result<RelativePoseEstimate> estimate = EstimateRelativePose(request->problem);
   ASSERT_TRUE(estimate.ok()) << estimate.error().message;
   ASSERT_FALSE(estimate->metric);
-  const Result<Plan> plan = PlanPbvs(MakePlanningScene(request->problem, estimate.value()),
-                                     ToPlanConstraints(request->constraints), ToPlannerOptions(request->planner));
+  const Result<Plan> plan =
+      PlanCameraMotion(MakePlanningScene(request->problem, estimate.value()), ToPlanConstraints(request->constraints),
+                       ToPlannerOptions(request->planner));
   ASSERT_FALSE(plan.ok());
   EXPECT_EQ(plan.error().code, ErrorCode::kMethodUnsupported);
 }

@@ -15,6 +15,7 @@
 #include "vsplan/core/certify/constraint_atoms.h"
 #include "vsplan/core/estimation/pose_estimation.h"
 #include "vsplan/core/planners/estimate_and_plan.h"
+#include "vsplan/core/planners/plan_camera_motion.h"
 #include "vsplan/core/scene/planning_scene.h"
 
 namespace vsplan::api {
@@ -127,7 +128,7 @@ TEST(SosOnScenario, FisheyeIsRefused) {
   for (const char* name : {"fisheye-rotation-obstacle", "fisheye-translation-obstacle"}) {
     SCOPED_TRACE(name);
     const Prepared p = Prepare(name);
-    const Result<Plan> plan = PlanSos(p.scene, p.constraints, p.options);
+    const Result<Plan> plan = PlanCameraMotion(p.scene, p.constraints, p.options);
     ASSERT_FALSE(plan.ok());
     EXPECT_EQ(plan.error().code, ErrorCode::kMethodUnsupported);
   }

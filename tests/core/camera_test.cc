@@ -407,9 +407,11 @@ TEST(ValidateIntrinsicsTest, NamesTheInvalidField) {
   EXPECT_FALSE(ValidateIntrinsics(TestIntrinsics(1.0)).has_value());
 
   const auto expect_names = [](const CameraIntrinsics& c, const std::string& field) {
-    const std::optional<std::string> message = ValidateIntrinsics(c);
-    ASSERT_TRUE(message.has_value()) << field;
-    EXPECT_EQ(message->rfind(field + " ", 0), 0u) << "message: " << *message;
+    const std::optional<Error> error = ValidateIntrinsics(c);
+    ASSERT_TRUE(error.has_value()) << field;
+    EXPECT_EQ(error->code, ErrorCode::kInvalidCamera);
+    EXPECT_EQ(error->field, "/" + field);
+    EXPECT_EQ(error->message.rfind(field + " ", 0), 0u) << "message: " << error->message;
   };
   CameraIntrinsics c = TestIntrinsics(0.5);
   c.fx = 0.0;

@@ -17,6 +17,7 @@
 #include "qp_banded.h"
 #include "vsplan/core/geometry/rotation.h"
 #include "vsplan/core/path/sampled_motion.h"
+#include "vsplan/core/planners/plan_camera_motion.h"
 
 namespace vsplan {
 namespace {
@@ -596,16 +597,19 @@ TEST(PbvsPlanner, TargetPlaneHalfSpaceOfAPlanarTarget) {
 // ---------------------------------------------------------------------------
 // Errors.
 
+// Invalid input is refused by the one validation before planning
+// (ValidatePlanningInput, through PlanCameraMotion), with the field named.
 TEST(PbvsPlanner, NonMetricScenesAreUnsupported) {
   PlanningScene scene = WangScene();
   scene.metric = false;
-  auto plan = PlanPbvs(scene, WangConstraints(), WangOptions());
+  auto plan = PlanCameraMotion(scene, WangConstraints(), WangOptions());
   ASSERT_FALSE(plan.ok());
   EXPECT_EQ(plan.error().code, ErrorCode::kMethodUnsupported);
+  EXPECT_EQ(plan.error().field, "/planner/method");
   EXPECT_NE(plan.error().message.find("target_model"), std::string::npos);
   scene = WangScene();
   scene.bearing_only = true;
-  plan = PlanPbvs(scene, WangConstraints(), WangOptions());
+  plan = PlanCameraMotion(scene, WangConstraints(), WangOptions());
   ASSERT_FALSE(plan.ok());
   EXPECT_EQ(plan.error().code, ErrorCode::kMethodUnsupported);
 }
@@ -613,7 +617,7 @@ TEST(PbvsPlanner, NonMetricScenesAreUnsupported) {
 TEST(PbvsPlanner, NonPinholeCamerasAreUnsupported) {
   PlanningScene scene = WangScene();
   scene.camera = UnifiedCamera(CameraIntrinsics{400, 400, 320, 240, 0, 0.8, 640, 480, 0});
-  const auto plan = PlanPbvs(scene, WangConstraints(), WangOptions());
+  const auto plan = PlanCameraMotion(scene, WangConstraints(), WangOptions());
   ASSERT_FALSE(plan.ok());
   EXPECT_EQ(plan.error().code, ErrorCode::kMethodUnsupported);
 }
@@ -622,14 +626,15 @@ TEST(PbvsPlanner, BadHorizonOrSamplePeriodIsInvalid) {
   for (int steps : {0, -3, 1001}) {
     PlannerOptions options = WangOptions();
     options.horizon_steps = steps;
-    const auto plan = PlanPbvs(WangScene(), WangConstraints(), options);
+    const auto plan = PlanCameraMotion(WangScene(), WangConstraints(), options);
     ASSERT_FALSE(plan.ok());
     EXPECT_EQ(plan.error().code, ErrorCode::kInvalidPlannerOptions);
+    EXPECT_EQ(plan.error().field, "/planner/horizon_steps");
   }
   for (double period : {0.0, -0.02, std::numeric_limits<double>::quiet_NaN()}) {
     PlannerOptions options = WangOptions();
     options.sample_period_s = period;
-    const auto plan = PlanPbvs(WangScene(), WangConstraints(), options);
+    const auto plan = PlanCameraMotion(WangScene(), WangConstraints(), options);
     ASSERT_FALSE(plan.ok());
     EXPECT_EQ(plan.error().code, ErrorCode::kInvalidPlannerOptions);
   }
@@ -638,9 +643,10 @@ TEST(PbvsPlanner, BadHorizonOrSamplePeriodIsInvalid) {
 TEST(PbvsPlanner, InvalidConstraintsKeepTheirCode) {
   PlanConstraints constraints = WangConstraints();
   constraints.max_linear_speed_mps = -1.0;
-  const auto plan = PlanPbvs(WangScene(), constraints, WangOptions());
+  const auto plan = PlanCameraMotion(WangScene(), constraints, WangOptions());
   ASSERT_FALSE(plan.ok());
   EXPECT_EQ(plan.error().code, ErrorCode::kInvalidConstraint);
+  EXPECT_EQ(plan.error().field, "/constraints/max_linear_speed_mps");
 }
 
 // No lock and no global state: plans made concurrently are bitwise the ones

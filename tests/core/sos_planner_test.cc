@@ -21,6 +21,7 @@
 #include "vsplan/core/certify/constraint_atoms.h"
 #include "vsplan/core/certify/path_certificate.h"
 #include "vsplan/core/planners/estimate_and_plan.h"
+#include "vsplan/core/planners/plan_camera_motion.h"
 #include "vsplan/core/scene/planning_scene.h"
 
 namespace vsplan {
@@ -464,14 +465,14 @@ TEST(SosPlannerTest, RefusesBadOptions) {
   for (const auto& [rotation, translation] : {std::pair{2, 0}, std::pair{2, kMaxPathDegree + 1}, std::pair{0, 2}}) {
     PlannerOptions options = SosOptions(translation);
     options.rotation_degree = rotation;
-    const Result<Plan> plan = PlanSos(scene, ImageMargin(5.0), options);
+    const Result<Plan> plan = PlanCameraMotion(scene, ImageMargin(5.0), options);
     ASSERT_FALSE(plan.ok());
     EXPECT_EQ(plan.error().code, ErrorCode::kInvalidPlannerOptions) << rotation << " " << translation;
   }
   for (double limit : {0.0, -1.0, std::nan("")}) {
     PlannerOptions options = SosOptions(2);
     options.time_limit_ms = limit;
-    const Result<Plan> plan = PlanSos(scene, ImageMargin(5.0), options);
+    const Result<Plan> plan = PlanCameraMotion(scene, ImageMargin(5.0), options);
     ASSERT_FALSE(plan.ok());
     EXPECT_EQ(plan.error().code, ErrorCode::kInvalidPlannerOptions);
   }
@@ -485,9 +486,10 @@ TEST(SosPlannerTest, RefusesNonPinholeAndDeadZoneCameras) {
     k.dead_zone_radius_px = dead_zone;
     PlanningScene scene = pinhole;
     scene.camera = UnifiedCamera(k);
-    const Result<Plan> plan = PlanSos(scene, ImageMargin(5.0), SosOptions(2));
+    const Result<Plan> plan = PlanCameraMotion(scene, ImageMargin(5.0), SosOptions(2));
     ASSERT_FALSE(plan.ok());
     EXPECT_EQ(plan.error().code, ErrorCode::kMethodUnsupported) << xi << " " << dead_zone;
+    EXPECT_EQ(plan.error().field, "/planner/method");
   }
 }
 
@@ -496,9 +498,10 @@ TEST(SosPlannerTest, RefusesObstaclesWithoutScale) {
   scene.metric = false;
   PlanConstraints constraints = ImageMargin(5.0);
   constraints.obstacles.push_back({Eigen::Vector3d(0.1, 0.0, 0.0), 0.02});
-  const Result<Plan> plan = PlanSos(scene, constraints, SosOptions(2));
+  const Result<Plan> plan = PlanCameraMotion(scene, constraints, SosOptions(2));
   ASSERT_FALSE(plan.ok());
   EXPECT_EQ(plan.error().code, ErrorCode::kScaleRequired);
+  EXPECT_EQ(plan.error().field, "/constraints/obstacles");
 }
 
 }  // namespace

@@ -8,7 +8,9 @@
 
 namespace vsplan {
 
-Error MakeError(ErrorCode code, std::string message) { return Error{code, std::move(message)}; }
+Error MakeError(ErrorCode code, std::string message, std::string field) {
+  return Error{code, std::move(message), std::move(field)};
+}
 
 std::vector<int> InlierIndices(const std::vector<bool>& inliers) {
   std::vector<int> indices;

@@ -17,7 +17,8 @@ namespace vsplan {
 // matches fit a minimal sample and a few more, never half of them.
 inline constexpr double kMinInlierShare = 0.5;
 
-Error MakeError(ErrorCode code, std::string message);
+// An error about the request field `field` (a JSON Pointer, "" for none).
+Error MakeError(ErrorCode code, std::string message, std::string field = {});
 
 // The indices of the true entries.
 std::vector<int> InlierIndices(const std::vector<bool>& inliers);

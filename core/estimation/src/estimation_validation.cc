@@ -23,16 +23,18 @@ std::string ViewName(int view) { return view == 0 ? "initial" : "desired"; }
 
 std::optional<Error> ValidatePixel(const UnifiedCamera& camera, const Eigen::Vector2d& pixel, int index, int view) {
   const std::string where = "correspondence " + std::to_string(index) + " (" + ViewName(view) + ")";
-  if (!pixel.allFinite()) return MakeError(ErrorCode::kNonFinitePixel, where + " has a non-finite pixel");
+  const std::string field = "/correspondences/" + std::to_string(index) + "/" + ViewName(view);
+  if (!pixel.allFinite()) return MakeError(ErrorCode::kNonFinitePixel, where + " has a non-finite pixel", field);
   if (!camera.IsInImage(pixel)) {
-    return MakeError(ErrorCode::kPixelOutOfImage, where + " pixel (" + std::to_string(pixel.x()) + ", " +
-                                                      std::to_string(pixel.y()) + ") is outside the " +
-                                                      std::to_string(camera.intrinsics().width) + "x" +
-                                                      std::to_string(camera.intrinsics().height) + " image");
+    return MakeError(ErrorCode::kPixelOutOfImage,
+                     where + " pixel (" + std::to_string(pixel.x()) + ", " + std::to_string(pixel.y()) +
+                         ") is outside the " + std::to_string(camera.intrinsics().width) + "x" +
+                         std::to_string(camera.intrinsics().height) + " image",
+                     field);
   }
   if (!camera.BackProject(pixel)) {
     return MakeError(ErrorCode::kPixelNotBackProjectable,
-                     where + " pixel lies outside the image disk of xi = " + std::to_string(camera.xi()));
+                     where + " pixel lies outside the image disk of xi = " + std::to_string(camera.xi()), field);
   }
   return std::nullopt;
 }
@@ -44,7 +46,8 @@ std::optional<Error> FindDuplicate(const std::vector<Eigen::Vector2d>& pixels, i
                                     std::llround(pixels[i].y() / kDuplicateResolutionPx));
     if (!seen.insert(key).second) {
       return MakeError(ErrorCode::kDuplicateCorrespondence,
-                       "correspondence " + std::to_string(i) + " repeats an earlier " + ViewName(view) + " pixel");
+                       "correspondence " + std::to_string(i) + " repeats an earlier " + ViewName(view) + " pixel",
+                       "/correspondences/" + std::to_string(i));
     }
   }
   return std::nullopt;
@@ -52,13 +55,15 @@ std::optional<Error> FindDuplicate(const std::vector<Eigen::Vector2d>& pixels, i
 
 std::optional<Error> ValidateTargetModel(const std::vector<Eigen::Vector3d>& model, size_t correspondences) {
   if (model.size() != correspondences) {
-    return MakeError(ErrorCode::kTargetModelSizeMismatch, "target_model has " + std::to_string(model.size()) +
-                                                              " points but there are " +
-                                                              std::to_string(correspondences) + " correspondences");
+    return MakeError(ErrorCode::kTargetModelSizeMismatch,
+                     "target_model has " + std::to_string(model.size()) + " points but there are " +
+                         std::to_string(correspondences) + " correspondences",
+                     "/target_model");
   }
   for (size_t i = 0; i < model.size(); ++i) {
     if (!model[i].allFinite()) {
-      return MakeError(ErrorCode::kInvalidTargetModel, "target_model point " + std::to_string(i) + " is not finite");
+      return MakeError(ErrorCode::kInvalidTargetModel, "target_model point " + std::to_string(i) + " is not finite",
+                       "/target_model/" + std::to_string(i));
     }
   }
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -67,7 +72,7 @@ std::optional<Error> ValidateTargetModel(const std::vector<Eigen::Vector3d>& mod
   for (const Eigen::Vector3d& p : model) scatter += (p - centroid) * (p - centroid).transpose();
   const Eigen::Vector3d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvalues();
   if (!(spread(1) > 1e-12 * spread(2)) || !(spread(2) > 0.0)) {
-    return MakeError(ErrorCode::kInvalidTargetModel, "target_model points are collinear or coincide");
+    return MakeError(ErrorCode::kInvalidTargetModel, "target_model points are collinear or coincide", "/target_model");
   }
   return std::nullopt;
 }
@@ -75,14 +80,15 @@ std::optional<Error> ValidateTargetModel(const std::vector<Eigen::Vector3d>& mod
 }  // namespace
 
 std::optional<Error> ValidateEstimationProblem(const EstimationProblem& problem) {
-  if (const auto message = ValidateIntrinsics(problem.camera)) return MakeError(ErrorCode::kInvalidCamera, *message);
+  if (const std::optional<Error> error = ValidateIntrinsics(problem.camera)) return WithFieldPrefix(*error, "/camera");
   VSPLAN_CHECK(problem.pixels_initial.size() == problem.pixels_desired.size());
   const int n = static_cast<int>(problem.pixels_initial.size());
   const int minimum = problem.target_model_desired_m ? kMinCorrespondencesPnp : kMinCorrespondencesPlanar;
   if (n < minimum) {
     return MakeError(ErrorCode::kTooFewCorrespondences,
                      std::to_string(n) + " correspondences given; at least " + std::to_string(minimum) +
-                         " are needed (4 for a planar target or a known target model, 8 for a general scene)");
+                         " are needed (4 for a planar target or a known target model, 8 for a general scene)",
+                     "/correspondences");
   }
   const UnifiedCamera camera(problem.camera);
   for (int i = 0; i < n; ++i) {
@@ -95,7 +101,8 @@ std::optional<Error> ValidateEstimationProblem(const EstimationProblem& problem)
     if (auto error = ValidateTargetModel(*problem.target_model_desired_m, problem.pixels_initial.size())) return error;
   }
   if (problem.camera_distance_m && (!std::isfinite(*problem.camera_distance_m) || *problem.camera_distance_m <= 0.0)) {
-    return MakeError(ErrorCode::kInvalidScale, "scale.distance_m must be a finite positive number of metres");
+    return MakeError(ErrorCode::kInvalidScale, "scale.distance_m must be a finite positive number of metres",
+                     "/scale/distance_m");
   }
   return std::nullopt;
 }

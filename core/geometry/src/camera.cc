@@ -98,17 +98,20 @@ namespace {
 bool Finite(double value) { return std::isfinite(value); }
 }  // namespace
 
-std::optional<std::string> ValidateIntrinsics(const CameraIntrinsics& c) {
-  if (!Finite(c.fx) || c.fx <= 0.0) return "fx must be a finite positive number of pixels";
-  if (!Finite(c.fy) || c.fy <= 0.0) return "fy must be a finite positive number of pixels";
-  if (!Finite(c.cx)) return "cx must be finite";
-  if (!Finite(c.cy)) return "cy must be finite";
-  if (!Finite(c.skew)) return "skew must be finite";
-  if (!Finite(c.xi) || c.xi < 0.0) return "xi must be finite and >= 0";
-  if (c.width <= 0) return "width must be a positive number of pixels";
-  if (c.height <= 0) return "height must be a positive number of pixels";
+std::optional<Error> ValidateIntrinsics(const CameraIntrinsics& c) {
+  const auto invalid = [](const char* field, const char* rule) {
+    return Error{ErrorCode::kInvalidCamera, std::string(field) + " must be " + rule, std::string("/") + field};
+  };
+  if (!Finite(c.fx) || c.fx <= 0.0) return invalid("fx", "a finite positive number of pixels");
+  if (!Finite(c.fy) || c.fy <= 0.0) return invalid("fy", "a finite positive number of pixels");
+  if (!Finite(c.cx)) return invalid("cx", "finite");
+  if (!Finite(c.cy)) return invalid("cy", "finite");
+  if (!Finite(c.skew)) return invalid("skew", "finite");
+  if (!Finite(c.xi) || c.xi < 0.0) return invalid("xi", "finite and >= 0");
+  if (c.width <= 0) return invalid("width", "a positive number of pixels");
+  if (c.height <= 0) return invalid("height", "a positive number of pixels");
   if (!Finite(c.dead_zone_radius_px) || c.dead_zone_radius_px < 0.0)
-    return "dead_zone_radius_px must be finite and >= 0";
+    return invalid("dead_zone_radius_px", "finite and >= 0");
   return std::nullopt;
 }
 

@@ -467,26 +467,23 @@ std::string SolverStatusOf(const Attempt& a) {
 // ---------------------------------------------------------------------------
 // Validation.
 
-std::optional<Error> ValidatePbvs(const PlanningScene& scene, const PlanConstraints& constraints,
-                                  const PlannerOptions& options) {
-  const auto invalid = [](const std::string& message) { return Error{ErrorCode::kInvalidPlannerOptions, message}; };
-  if (!(std::isfinite(options.sample_period_s) && options.sample_period_s > 0.0))
-    return invalid("sample_period_s must be a finite number > 0");
-  if (options.horizon_steps < 1 || options.horizon_steps > kMaxHorizonSteps)
-    return invalid("horizon_steps must be in 1.." + std::to_string(kMaxHorizonSteps) + ", got " +
-                   std::to_string(options.horizon_steps));
-  if (!(std::isfinite(options.time_limit_ms) && options.time_limit_ms > 0.0))
-    return invalid("time_limit_ms must be a finite number > 0");
+}  // namespace
+
+std::optional<Error> PbvsApplicability(const PlanningScene& scene) {
   if (!scene.metric || scene.bearing_only)
     return Error{ErrorCode::kMethodUnsupported,
                  "pbvs needs a metric pose: give target_model or scale.distance_m (Wang's translation kinematics "
-                 "and speed bounds are in metres)"};
+                 "and speed bounds are in metres)",
+                 "/planner/method"};
   if (scene.camera.xi() != 0.0)
     return Error{ErrorCode::kMethodUnsupported,
                  "pbvs plans pinhole cameras only (xi = 0): the visibility cones of Wang (11)-(14) are linear in "
-                 "the camera-frame point only for a perspective projection; use maxmin"};
-  return ValidatePlanConstraints(scene, constraints);
+                 "the camera-frame point only for a perspective projection; use maxmin",
+                 "/planner/method"};
+  return std::nullopt;
 }
+
+namespace {
 
 Plan PlanOf(const Attempt& attempt, const SolverReport& report) {
   Plan plan;
@@ -531,7 +528,6 @@ Result<Plan> PlanPbvsFrom(const PlanningScene& scene, const PlanConstraints& con
   VSPLAN_CHECK(R_initial_camera.allFinite() && t_initial_camera.allFinite());
   VSPLAN_CHECK((R_initial_camera.transpose() * R_initial_camera - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <
                1e-6);
-  if (std::optional<Error> error = ValidatePbvs(scene, constraints, options)) return *error;
   const std::vector<ConstraintAtom> atoms = PbvsConstraintAtoms(scene, constraints);
   const int steps = options.horizon_steps;
   const double Ts = options.sample_period_s;

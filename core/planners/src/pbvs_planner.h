@@ -114,11 +114,12 @@ inline constexpr double kPbvsImageTighteningPx = 0.25;
 inline constexpr double kPbvsRelativeTightening = 1e-3;
 inline constexpr int kPbvsMaxExchangeRounds = 6;
 
+// method_unsupported (at /planner/method) without a metric pose, for a pure
+// rotation, or for a non-pinhole lens.
+std::optional<Error> PbvsApplicability(const PlanningScene& scene);
+
 // Plans from the initial camera (identity, origin) to the desired pose.
-// Errors: invalid_planner_options (sample_period_s not finite and > 0,
-// horizon_steps outside 1..kMaxHorizonSteps, time_limit_ms not > 0);
-// method_unsupported (no metric pose, a pure rotation, or a non-pinhole lens);
-// the errors of ValidatePlanConstraints. Outcomes: kCertified when the
+// Precondition: ValidatePlanningInput (plan_camera_motion.h) passed. Outcomes: kCertified when the
 // certificate holds, the speed bounds hold and the rotation completes;
 // kInfeasible otherwise (certificate.binding names the constraint);
 // kSolverFailed with the QP status when it did not converge and the result
@@ -132,7 +133,7 @@ Result<Plan> PlanPbvs(const PlanningScene& scene, const PlanConstraints& constra
 // the measurement is the camera relative to the target, T_desired_camera;
 // pass R_initial_desired T_desired_camera so that the plan drives the
 // measured error to zero. Precondition (checked): a finite pose with R
-// orthonormal to 1e-6. Errors and outcomes as PlanPbvs.
+// orthonormal to 1e-6; ValidatePlanningInput passed. Outcomes as PlanPbvs.
 Result<Plan> PlanPbvsFrom(const PlanningScene& scene, const PlanConstraints& constraints, const PlannerOptions& options,
                           const Eigen::Matrix3d& R_initial_camera, const Eigen::Vector3d& t_initial_camera);
 

@@ -11,7 +11,10 @@ namespace vsplan {
 
 namespace {
 
-Error InvalidOptions(const std::string& message) { return {ErrorCode::kInvalidPlannerOptions, message}; }
+// invalid_planner_options at /planner/<field>; the message starts with the field.
+Error InvalidOption(const std::string& field, const std::string& rule) {
+  return {ErrorCode::kInvalidPlannerOptions, field + " " + rule, "/planner/" + field};
+}
 
 bool IsPositive(double value) { return std::isfinite(value) && value > 0.0; }
 
@@ -21,20 +24,34 @@ std::optional<Error> ValidatePlannerOptions(const PlannerOptions& options) {
   for (const auto& [name, degree] : {std::pair{"rotation_degree", options.rotation_degree},
                                      std::pair{"translation_degree", options.translation_degree}}) {
     if (degree < 1 || degree > kMaxPathDegree)
-      return InvalidOptions(std::string(name) + " must be in 1.." + std::to_string(kMaxPathDegree) + ", got " +
-                            std::to_string(degree));
+      return InvalidOption(name, "must be in 1.." + std::to_string(kMaxPathDegree) + ", got " + std::to_string(degree));
   }
-  if (!IsPositive(options.time_limit_ms)) return InvalidOptions("time_limit_ms must be a finite number > 0");
-  if (!IsPositive(options.sample_period_s)) return InvalidOptions("sample_period_s must be a finite number > 0");
+  if (!IsPositive(options.time_limit_ms)) return InvalidOption("time_limit_ms", "must be a finite number > 0");
+  if (!IsPositive(options.sample_period_s)) return InvalidOption("sample_period_s", "must be a finite number > 0");
   if (options.horizon_steps < 1 || options.horizon_steps > kMaxHorizonSteps)
-    return InvalidOptions("horizon_steps must be in 1.." + std::to_string(kMaxHorizonSteps));
+    return InvalidOption("horizon_steps", "must be in 1.." + std::to_string(kMaxHorizonSteps) + ", got " +
+                                              std::to_string(options.horizon_steps));
   return std::nullopt;
+}
+
+std::optional<Error> ValidatePlanningInput(const PlanningScene& scene, const PlanConstraints& constraints,
+                                           const PlannerOptions& options) {
+  if (std::optional<Error> error = ValidatePlanConstraints(scene, constraints)) return error;
+  if (std::optional<Error> error = ValidatePlannerOptions(options)) return error;
+  switch (options.method) {
+    case PlannerMethod::kMaxMin:
+      return std::nullopt;
+    case PlannerMethod::kSos:
+      return SosApplicability(scene);
+    case PlannerMethod::kPbvs:
+      return PbvsApplicability(scene);
+  }
+  return Error{ErrorCode::kInvalidPlannerOptions, "unknown planner method", "/planner/method"};
 }
 
 Result<Plan> PlanCameraMotion(const PlanningScene& scene, const PlanConstraints& constraints,
                               const PlannerOptions& options) {
-  if (std::optional<Error> error = ValidatePlanConstraints(scene, constraints)) return *error;
-  if (std::optional<Error> error = ValidatePlannerOptions(options)) return *error;
+  if (std::optional<Error> error = ValidatePlanningInput(scene, constraints, options)) return *error;
   switch (options.method) {
     case PlannerMethod::kMaxMin:
       return PlanMaxMin(scene, constraints, options);
@@ -43,7 +60,7 @@ Result<Plan> PlanCameraMotion(const PlanningScene& scene, const PlanConstraints&
     case PlannerMethod::kPbvs:
       return PlanPbvs(scene, constraints, options);
   }
-  return Error{ErrorCode::kInvalidPlannerOptions, "unknown planner method"};
+  return Error{ErrorCode::kInvalidPlannerOptions, "unknown planner method", "/planner/method"};
 }
 
 }  // namespace vsplan

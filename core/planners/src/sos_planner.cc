@@ -386,26 +386,22 @@ bool CertifyWithGramMatrices(const Context& context, const CameraPath& path, con
   return true;
 }
 
-std::optional<Error> ValidateSosInput(const PlanningScene& scene, const PlanConstraints& constraints,
-                                      const PlannerOptions& options) {
-  for (const auto& [name, degree] : {std::pair{"rotation_degree", options.rotation_degree},
-                                     std::pair{"translation_degree", options.translation_degree}}) {
-    if (degree < 1 || degree > kMaxPathDegree)
-      return Error{
-          ErrorCode::kInvalidPlannerOptions,
-          std::string(name) + " must be in 1.." + std::to_string(kMaxPathDegree) + ": " + std::to_string(degree)};
-  }
-  if (!(std::isfinite(options.time_limit_ms) && options.time_limit_ms > 0.0))
-    return Error{ErrorCode::kInvalidPlannerOptions, "time_limit_ms must be a finite number > 0"};
+}  // namespace
+
+std::optional<Error> SosApplicability(const PlanningScene& scene) {
   const CameraIntrinsics& k = scene.camera.intrinsics();
   if (k.xi != 0.0)
     return Error{ErrorCode::kMethodUnsupported,
                  "sos plans for a pinhole camera only (xi = 0): with xi = " + std::to_string(k.xi) +
-                     " the image constraints are not polynomial in the translation"};
+                     " the image constraints are not polynomial in the translation",
+                 "/planner/method"};
   if (k.dead_zone_radius_px > 0.0)
-    return Error{ErrorCode::kMethodUnsupported, "sos does not plan with a dead zone (dead_zone_radius_px > 0)"};
-  return ValidatePlanConstraints(scene, constraints);
+    return Error{ErrorCode::kMethodUnsupported, "sos does not plan with a dead zone (dead_zone_radius_px > 0)",
+                 "/planner/method"};
+  return std::nullopt;
 }
+
+namespace {
 
 double MillisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -440,7 +436,6 @@ PlanStatus StatusOf(const SearchOutcome& outcome, bool certificate_complete, boo
 Result<Plan> PlanSos(const PlanningScene& scene, const PlanConstraints& constraints, const PlannerOptions& options,
                      SosCertificate* certificate) {
   const Clock::time_point start = Clock::now();
-  if (std::optional<Error> error = ValidateSosInput(scene, constraints, options)) return *error;
   VSPLAN_CHECK(scene.pixel_correction_initial.size() == scene.points_initial.size() &&
                scene.pixel_correction_desired.size() == scene.points_initial.size());
   const std::vector<ConstraintAtom> atoms = BuildConstraintAtoms(scene, constraints);

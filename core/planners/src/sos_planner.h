@@ -186,6 +186,12 @@ struct SosCertificate {
 // other than a pinhole (xi != 0: the image constraints are not polynomial in
 // the translation) or with a dead zone; kInvalidPlannerOptions for a degree
 // outside 1..kMaxPathDegree or a time limit that is not a positive number.
+// method_unsupported (at /planner/method) unless the camera is a pinhole
+// without a dead zone: the image constraints are polynomial in the
+// translation only for a perspective projection.
+std::optional<Error> SosApplicability(const PlanningScene& scene);
+
+// Precondition: ValidatePlanningInput (plan_camera_motion.h) passed.
 Result<Plan> PlanSos(const PlanningScene& scene, const PlanConstraints& constraints, const PlannerOptions& options,
                      SosCertificate* certificate = nullptr);
 

@@ -8,31 +8,34 @@ namespace vsplan {
 
 namespace {
 
-Error InvalidConstraint(const std::string& message) { return {ErrorCode::kInvalidConstraint, message}; }
+// invalid_constraint at /constraints/<field>; the message starts with the field.
+Error InvalidConstraint(const std::string& field, const std::string& rule) {
+  return {ErrorCode::kInvalidConstraint, field + " " + rule, "/constraints/" + field};
+}
 
 bool IsNonNegative(double value) { return std::isfinite(value) && value >= 0.0; }
 
 std::optional<Error> ValidateValues(const PlanningScene& scene, const PlanConstraints& c) {
   const CameraIntrinsics& k = scene.camera.intrinsics();
   if (!IsNonNegative(c.image_margin_px) || 2.0 * c.image_margin_px >= std::min(k.width, k.height) - 1.0)
-    return InvalidConstraint("image_margin_px must be >= 0 and leave some of the image: " +
-                             std::to_string(c.image_margin_px));
+    return InvalidConstraint("image_margin_px",
+                             "must be >= 0 and leave some of the image: " + std::to_string(c.image_margin_px));
   if (c.min_depth_m && !IsNonNegative(*c.min_depth_m))
-    return InvalidConstraint("min_depth_m must be a finite number >= 0");
+    return InvalidConstraint("min_depth_m", "must be a finite number >= 0");
   for (size_t i = 0; i < c.obstacles.size(); ++i) {
     const Obstacle& o = c.obstacles[i];
     if (!o.center_initial_m.allFinite() || !(std::isfinite(o.safe_distance_m) && o.safe_distance_m > 0.0))
-      return InvalidConstraint("obstacles[" + std::to_string(i) + "] needs a finite center and safe distance > 0");
+      return InvalidConstraint("obstacles/" + std::to_string(i), "needs a finite center and safe distance > 0");
   }
   for (size_t i = 0; i < c.workspace.size(); ++i) {
     const WorkspaceHalfSpace& h = c.workspace[i];
     if (!h.normal_initial.allFinite() || h.normal_initial.norm() == 0.0 || !std::isfinite(h.offset_m))
-      return InvalidConstraint("workspace[" + std::to_string(i) + "] needs a finite nonzero normal and offset");
+      return InvalidConstraint("workspace/" + std::to_string(i), "needs a finite nonzero normal and offset");
   }
   for (const auto& [name, speed] : {std::pair{"max_linear_speed_mps", c.max_linear_speed_mps},
                                     std::pair{"max_angular_speed_radps", c.max_angular_speed_radps}}) {
     if (speed && !(std::isfinite(*speed) && *speed > 0.0))
-      return InvalidConstraint(std::string(name) + " must be a finite number > 0");
+      return InvalidConstraint(name, "must be a finite number > 0");
   }
   return std::nullopt;
 }
@@ -52,7 +55,8 @@ std::optional<Error> ValidatePlanConstraints(const PlanningScene& scene, const P
                    (scene.bearing_only ? "the views differ by a pure rotation, so the translation is zero and no "
                                          "depth is known"
                                        : "give target_model or scale.distance_m (the essential matrix fixes the "
-                                         "translation only up to scale)")};
+                                         "translation only up to scale)"),
+               std::string("/constraints/") + needs_metric};
 }
 
 }  // namespace vsplan

@@ -333,8 +333,9 @@ bool Acceptable(const UnifiedCamera& camera, double border, const TargetDraw& ta
 }  // namespace
 
 Result<EstimationProblem> RenderEstimationProblem(const SyntheticScene& scene) {
-  if (const std::optional<std::string> problem = ValidateIntrinsics(scene.camera_true)) {
-    return Error{ErrorCode::kInvalidCamera, "camera_true: " + *problem};
+  if (std::optional<Error> error = ValidateIntrinsics(scene.camera_true)) {
+    error->message = "camera_true: " + error->message;
+    return WithFieldPrefix(*error, "/camera_true");
   }
   const UnifiedCamera camera(scene.camera_true);
   NoiseSource noise(scene.noise);

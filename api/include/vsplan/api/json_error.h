@@ -58,16 +58,17 @@ class ApiResult {
   std::variant<T, std::vector<ApiError>> storage_;
 };
 
-// A core error reported at `pointer`, with code ErrorCodeName(error.code) and
-// the core message prefixed by the pointer.
-ApiError ApiErrorFromCore(const Error& error, std::string pointer);
+// A core validation error at its field (error.field), with code
+// ErrorCodeName(error.code) and the core message prefixed by the field.
+ApiError ApiErrorFromCore(const Error& error);
 
 // The wire body of a list of violations (see the header comment).
 // Precondition: `errors` is not empty.
 nlohmann::json EncodeApiErrors(const std::vector<ApiError>& errors);
 
-// The wire body of a core failure that is not about one field (estimation
-// outcomes): {"code": ErrorCodeName(error.code), "message": error.message}.
+// The wire body of a core failure: {"code": ErrorCodeName(error.code),
+// "message": error.message} and, when the error is about one field, "field"
+// and the `errors` list of EncodeApiErrors.
 nlohmann::json EncodeCoreError(const Error& error);
 
 }  // namespace vsplan::api

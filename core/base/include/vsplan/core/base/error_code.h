@@ -2,6 +2,7 @@
 // The stable, machine-readable error codes of vsplan. The API maps each to a
 // snake_case string (ErrorCodeName) and an HTTP status; never renumber.
 
+#include <optional>
 #include <string_view>
 
 namespace vsplan {
@@ -27,6 +28,7 @@ enum class ErrorCode {
   kInvalidPlannerOptions,  // degree out of range, non-positive time limit or sample period
   kMethodUnsupported,      // the planner cannot plan this scene (e.g. pbvs without metric pose)
 };
+inline constexpr ErrorCode kLastErrorCode = ErrorCode::kMethodUnsupported;
 
 constexpr std::string_view ErrorCodeName(ErrorCode code) {
   switch (code) {
@@ -64,6 +66,14 @@ constexpr std::string_view ErrorCodeName(ErrorCode code) {
       return "method_unsupported";
   }
   return "unknown";
+}
+
+// The code whose ErrorCodeName is `name`, or nullopt.
+constexpr std::optional<ErrorCode> ErrorCodeFromName(std::string_view name) {
+  for (int i = 0; i <= static_cast<int>(kLastErrorCode); ++i) {
+    if (ErrorCodeName(static_cast<ErrorCode>(i)) == name) return static_cast<ErrorCode>(i);
+  }
+  return std::nullopt;
 }
 
 }  // namespace vsplan

@@ -1,6 +1,6 @@
 #pragma once
 // Result<T>: a value or a typed Error. The second error channel of `core`
-// (see guide/style.md §7): outcomes that can legitimately fail come back as
+// (docs/architecture.md, "Errors"): outcomes that can legitimately fail come back as
 // values; programmer errors fail through VSPLAN_CHECK.
 
 #include <cstdio>
@@ -18,7 +18,19 @@ namespace vsplan {
 struct Error {
   ErrorCode code;
   std::string message;
+  // The JSON Pointer (RFC 6901) of the request field at fault, in the names
+  // of the wire format ("/constraints/obstacles/2", "/camera/fx"); empty
+  // when the error is about no single field (an estimation outcome).
+  std::string field = {};
 };
+
+// The error with `prefix` put before its field: a validation that knows only
+// the names inside one object (ValidateIntrinsics: "/fx") reported where
+// that object sits in the request ("/camera" + "/fx").
+inline Error WithFieldPrefix(Error error, const std::string& prefix) {
+  error.field = prefix + error.field;
+  return error;
+}
 
 template <class T>
 class Result {

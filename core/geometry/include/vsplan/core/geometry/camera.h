@@ -21,6 +21,8 @@
 #include <optional>
 #include <string>
 
+#include "vsplan/core/base/result.h"
+
 namespace vsplan {
 
 struct CameraIntrinsics {
@@ -82,8 +84,9 @@ class UnifiedCamera {
   CameraIntrinsics intrinsics_;
 };
 
-// Empty when the intrinsics describe a camera; otherwise what is wrong,
-// naming the field (fx, fy, cx, cy, skew, xi, width, height, dead_zone_radius_px).
-std::optional<std::string> ValidateIntrinsics(const CameraIntrinsics& intrinsics);
+// Empty when the intrinsics describe a camera; otherwise invalid_camera with
+// the field at fault relative to the camera object ("/fx", "/xi", ...) and a
+// message naming it.
+std::optional<Error> ValidateIntrinsics(const CameraIntrinsics& intrinsics);
 
 }  // namespace vsplan

@@ -1,7 +1,7 @@
 #pragma once
-// The planning entry point: validates the options against the scene, then runs
-// the planner chosen by options.method (maxmin_planner.h, sos_planner.h,
-// pbvs_planner.h). Every planner returns a typed Plan (plan.h) whose
+// The planning entry point: validates the input once (ValidatePlanningInput),
+// then runs the planner chosen by options.method (maxmin_planner.h,
+// sos_planner.h, pbvs_planner.h, which assume valid input). Every planner returns a typed Plan (plan.h) whose
 // certificate is computed independently of the planner (path_certificate.h).
 //
 // Thread-safety: safe to call concurrently; the Ipopt and CSDP solves inside
@@ -16,10 +16,18 @@
 
 namespace vsplan {
 
-// invalid_planner_options: a degree outside 1..kMaxPathDegree, a
-// non-positive or non-finite time limit or sample period, a horizon outside
-// 1..kMaxHorizonSteps.
+// invalid_planner_options at /planner/<option>: a degree outside
+// 1..kMaxPathDegree, a non-positive or non-finite time limit or sample
+// period, a horizon outside 1..kMaxHorizonSteps.
 std::optional<Error> ValidatePlannerOptions(const PlannerOptions& options);
+
+// Every check before planning, in this order: the constraints on the scene
+// (ValidatePlanConstraints: invalid_constraint, scale_required), the options
+// (ValidatePlannerOptions), and whether the method can plan this scene
+// (method_unsupported at /planner/method: sos needs a pinhole without a dead
+// zone, pbvs a metric pose and a pinhole).
+std::optional<Error> ValidatePlanningInput(const PlanningScene& scene, const PlanConstraints& constraints,
+                                           const PlannerOptions& options);
 
 Result<Plan> PlanCameraMotion(const PlanningScene& scene, const PlanConstraints& constraints,
                               const PlannerOptions& options);
