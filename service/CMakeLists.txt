@@ -1,7 +1,7 @@
 # vsplan-server: the HTTP/JSON planning service, a thin shell around core and
 # the api codecs. Plans run in single-threaded worker processes (the same
 # binary started with --worker-fd) so that no solver fault can take the
-# server down (issue 4 §1).
+# server down.
 set(OPENAPI_YAML ${PROJECT_SOURCE_DIR}/api/openapi.yaml)
 set(OPENAPI_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/openapi_embedded.cc)
 add_custom_command(OUTPUT ${OPENAPI_SOURCE}

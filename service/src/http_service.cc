@@ -109,7 +109,7 @@ HttpService::HttpService(const ServerOptions& options, WorkerPool& pool, PlanSto
     : options_(options), pool_(pool), store_(store), metrics_(metrics) {}
 
 void HttpService::Register(httplib::Server& server) {
-  server.set_tcp_nodelay(true);  // without it keep-alive requests take 27-90 ms (guide/dependencies.md §3.4)
+  server.set_tcp_nodelay(true);  // without it keep-alive requests take 27-90 ms (docs/dependencies.md §3.4)
   server.set_payload_max_length(options_.max_body_bytes);
   server.set_keep_alive_max_count(1000);
   const int threads = options_.threads;

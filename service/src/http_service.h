@@ -1,5 +1,5 @@
 #pragma once
-// The v1 HTTP routes of vsplan-server (issue 4 §1; contract: api/openapi.yaml)
+// The v1 HTTP routes of vsplan-server (contract: api/openapi.yaml)
 // registered on a cpp-httplib server: plans, their plots, health, readiness,
 // metrics and the OpenAPI document. Handlers are thin: decoding and encoding
 // are api's, planning runs in the WorkerPool.

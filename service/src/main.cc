@@ -1,4 +1,4 @@
-// vsplan-server: the HTTP/JSON planning service (issue 4). Starts the
+// vsplan-server: the HTTP/JSON planning service. Starts the
 // planning worker processes, serves the v1 routes (http_service.h) and stops
 // cleanly on SIGTERM or SIGINT: requests in flight finish, then the workers
 // are closed and the process exits 0. Run as `vsplan-server --worker-fd=N`

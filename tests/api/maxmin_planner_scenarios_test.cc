@@ -1,4 +1,4 @@
-// The max–min planner on the public scenarios (issue 3 §7): certified plans
+// The max–min planner on the public scenarios: certified plans
 // on every scenario but the PBVS one, obstacle clearances at least the safe
 // distances, checked against the true scene as well as the estimated one.
 

@@ -1,4 +1,4 @@
-// The SOS planner on the public scenarios (issue 3 §7: "sos certified on the
+// The SOS planner on the public scenarios ("sos certified on the
 // pinhole ones"): each scenario's request is rendered, estimated and planned
 // with PlanSos; the certificate is the planner-independent CertifyPath, and
 // the obstacle clearance is measured again on the path directly.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Load benchmark of vsplan-server on loopback with wrk (issue 4 §4):
+# Load benchmark of vsplan-server on loopback with wrk:
 #   tests/bench/http_load.sh [SECONDS=30] [CONNECTIONS=16]
 # Starts the server (one planning worker per core, the default; one HTTP
 # thread per connection, since cpp-httplib serves a keep-alive connection on

@@ -1,4 +1,4 @@
-// Planning speed (issue 3 §7): each planner alone on a fixed estimate, and
+// Planning speed: each planner alone on a fixed estimate, and
 // estimation + planning + certification, on the public scenarios, with the
 // solver iterations beside the times so the cost per iteration shows.
 //   build/tests/bench/vsplan_planning_bench --benchmark_repetitions=5

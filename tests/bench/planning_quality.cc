@@ -1,4 +1,4 @@
-// Planning quality on a seeded random set of hard scenes (issue 3 §7): the
+// Planning quality on a seeded random set of hard scenes: the
 // fraction certified per planner and per degree, the median margin and time,
 // the straight line as the baseline, and how often the plan also holds on the
 // true scene. Writes a Markdown table to stdout.

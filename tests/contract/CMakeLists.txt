@@ -1,4 +1,4 @@
-# Contract tests (issue 4 §2): tests/contract/contract_test.py starts the real
+# Contract tests: tests/contract/contract_test.py starts the real
 # vsplan-server and checks every route's responses against api/openapi.yaml.
 # They need Python 3 with PyYAML, jsonschema, referencing and
 # openapi-spec-validator (the image's Python has them; Debian's

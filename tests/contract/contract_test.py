@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Contract tests of vsplan-server against api/openapi.yaml (issue 4 §2).
+"""Contract tests of vsplan-server against api/openapi.yaml.
 
 Lints the spec (openapi-spec-validator), then starts the real server on
 127.0.0.1 with --port 0 and checks every route's real responses, successes

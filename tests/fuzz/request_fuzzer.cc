@@ -1,4 +1,4 @@
-// libFuzzer target for the request decoder and validator (issue 4 §4): any
+// libFuzzer target for the request decoder and validator: any
 // byte string goes through ParsePlanRequest; a request that decodes goes on
 // through the conversions and core's planning-input validation, and must
 // survive an encode/decode round trip unchanged. No crash, leak or undefined

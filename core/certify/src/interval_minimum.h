@@ -1,7 +1,6 @@
 #pragma once
 // Certified minimum and real roots of a polynomial on w in [0, 1], computed
-// from the polynomial itself rather than by sampling (issue 3 §4:
-// certification independent of the planner).
+// from the polynomial itself rather than by sampling.
 //
 // Method: the Bernstein form on [0, 1] and its de Casteljau subdivision
 // (Farouki & Rajan, "Algorithms for polynomials in Bernstein form", CAGD 5

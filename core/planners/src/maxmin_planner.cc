@@ -558,7 +558,7 @@ void Finish(const CameraPath& path, const MaxMinProblem& problem, Clock::time_po
 Result<Plan> PlanMaxMin(const PlanningScene& scene, const PlanConstraints& constraints, const PlannerOptions& options) {
   const Clock::time_point start = Clock::now();
   const std::vector<ConstraintAtom> atoms = BuildConstraintAtoms(scene, constraints);
-  // A pure rotation keeps the camera centre where it is (issue 3 §1).
+  // A pure rotation keeps the camera centre where it is.
   const int tau = scene.bearing_only ? 1 : options.translation_degree;
   MaxMinProblem problem{scene,
                         atoms,

@@ -1,5 +1,5 @@
 #pragma once
-// The sum-of-squares planner (Chesi 2009 §3.2, (32)–(36); issue 3 §3 `sos`).
+// The sum-of-squares planner (Chesi 2009 §3.2, (32)–(36)).
 //
 // Path. The rotation is fixed to the straight line in the Euler-parameter
 // domain, r(w) = (1 - w) r0 + w r1 (Chesi (23), (26) with gamma = 1), whatever

@@ -1,7 +1,7 @@
 #pragma once
 // A thin, silent, exit-safe wrapper around CSDP 6.2.0 (Borchers, "CSDP, a C
 // library for semidefinite programming", Optim. Methods Softw. 11 (1999);
-// guide/dependencies.md §3.2), internal to the SOS planner.
+// docs/dependencies.md §3.2), internal to the SOS planner.
 //
 // CSDP solves the primal–dual pair
 //   (P)  max tr(C X)   s.t. tr(A_i X) = a_i (i = 1..k),  X >= 0,

@@ -1,5 +1,5 @@
 #pragma once
-// The wire form of a plan (issue 3 §5), what `vsplan plan` prints and the
+// The wire form of a plan, what `vsplan plan` prints and the
 // service returns. Frames: poses are T_initial_camera(w), the camera at path
 // parameter w in the initial camera frame (x right, y down, z forward);
 // lengths in metres when "metric" is true, else in units of |t_initial_desired|.

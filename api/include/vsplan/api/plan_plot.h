@@ -1,6 +1,6 @@
 #pragma once
 // An SVG picture of a plan (the JSON of plan_codec.h) that a person reads at a
-// glance (issue 4 §1): what GET /v1/plans/{id}/plot.svg serves and
+// glance: what GET /v1/plans/{id}/plot.svg serves and
 // `vsplan show PLAN.json --svg FILE` writes.
 //
 // Header (every view): status, method, solver and scale; the smallest

@@ -1,6 +1,6 @@
 #pragma once
 // Every constraint of a plan as a set of scalar "atoms" g(w) >= required, each
-// a smooth function of w and of the path's free coefficients (issue 3 §2):
+// a smooth function of w and of the path's free coefficients:
 //   image      one per feature and side of the image rectangle shrunk by the
 //              margin: u - margin, (width - 1 - margin) - u, likewise v (px),
 //              on the corrected image trajectory of Chesi (28) for the real

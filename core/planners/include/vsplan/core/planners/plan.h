@@ -1,5 +1,5 @@
 #pragma once
-// A planned camera motion and how it was found (issue 3 §3): the typed result
+// A planned camera motion and how it was found: the typed result
 // every planner returns.
 
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// A plan sampled at evenly spaced w for output (issue 3 §5): the camera pose
+// A plan sampled at evenly spaced w for output: the camera pose
 // T_initial_camera(w), and for every planned feature its image trajectory (the
 // estimated point through the estimated camera, Shen–Chesi (39), plus Chesi
 // (28)'s correction, so it starts and ends on the measured pixels) and the

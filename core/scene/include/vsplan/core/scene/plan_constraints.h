@@ -1,5 +1,5 @@
 #pragma once
-// What a planned camera path must respect for every w in [0, 1] (issue 3 §2).
+// What a planned camera path must respect for every w in [0, 1].
 // Frame: the initial camera frame (x right, y down, z forward); the camera
 // centre along the path is t(w) = t_initial_camera(w).
 

@@ -1,6 +1,6 @@
 #pragma once
 // What a planner plans from: the estimated relative pose and structure, the
-// camera the user believes in, and the measured pixels (issue 3 §1).
+// camera the user believes in, and the measured pixels.
 // Frames: everything in the initial camera frame; the desired camera is at
 // {R_initial_desired, t_initial_desired}.
 
@@ -32,7 +32,7 @@ struct PlanningScene {
   std::vector<Eigen::Vector2d> pixel_correction_initial;
   std::vector<Eigen::Vector2d> pixel_correction_desired;
   // A pure rotation: no depth is known, the translation is held at zero and
-  // every constraint is evaluated on the bearings (issue 3 §1).
+  // every constraint is evaluated on the bearings.
   bool bearing_only = false;
   bool metric = false;  // translations and points in metres
   // Normalization units of the margins (constraint_atoms.h): the median depth
