@@ -10,9 +10,9 @@ add_custom_command(OUTPUT ${OPENAPI_SOURCE}
   DEPENDS ${OPENAPI_YAML} ${CMAKE_CURRENT_SOURCE_DIR}/embed_openapi.cmake
   COMMENT "Embedding api/openapi.yaml")
 find_package(Threads REQUIRED)
-add_executable(vsplan-server
+# Everything but main(), as a library the service tests link.
+add_library(vsplan_service STATIC
   ${OPENAPI_SOURCE}
-  src/main.cc
   src/server_options.cc
   src/frame_io.cc
   src/planning_worker.cc
@@ -20,7 +20,15 @@ add_executable(vsplan-server
   src/plan_store.cc
   src/metrics.cc
   src/problem.cc
+  src/request_framer.cc
+  src/httplib_adapter.cc
+  src/http_front.cc
+  src/lane.cc
+  src/access_control.cc
   src/http_service.cc
 )
-target_link_libraries(vsplan-server PRIVATE vsplan::api vsplan::core PkgConfig::HTTPLIB Threads::Threads
-  nlohmann_json::nlohmann_json vsplan_warnings)
+target_include_directories(vsplan_service PUBLIC src)
+target_link_libraries(vsplan_service PUBLIC vsplan::api vsplan::core PkgConfig::HTTPLIB Threads::Threads
+  nlohmann_json::nlohmann_json PRIVATE vsplan_warnings)
+add_executable(vsplan-server src/main.cc)
+target_link_libraries(vsplan-server PRIVATE vsplan_service vsplan_warnings)

@@ -24,6 +24,9 @@ vsplan_add_test_folder(api vsplan::api vsplan::core_internal)
 if(TARGET vsplan_api_tests)
   add_dependencies(vsplan_api_tests vsplan)
 endif()
+if(TARGET vsplan_service)
+  vsplan_add_test_folder(service vsplan_service)
+endif()
 
 # The API contract: the real vsplan-server against api/openapi.yaml.
 add_subdirectory(contract)

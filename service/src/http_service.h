@@ -1,13 +1,18 @@
 #pragma once
-// The v1 HTTP routes of vsplan-server (contract: api/openapi.yaml)
-// registered on a cpp-httplib server: plans, their plots, health, readiness,
-// metrics and the OpenAPI document. Handlers are thin: decoding and encoding
-// are api's, planning runs in the WorkerPool.
+// The v1 HTTP routes of vsplan-server (contract: api/openapi.yaml): plans,
+// their plots, health, readiness, metrics and the OpenAPI document, run by
+// cpp-httplib's router (httplib_adapter.h) on requests the front has framed
+// (http_front.h). Handlers are thin: decoding and encoding are api's,
+// planning runs in the WorkerPool. Besides the routes: the answers the front
+// gives itself (Refuse), access control (an optional bearer token and a
+// per-client rate limit), and the request log and metrics of both.
 
-#include <httplib.h>
-
+#include <atomic>
 #include <string>
 
+#include "access_control.h"
+#include "http_front.h"
+#include "httplib_adapter.h"
 #include "metrics.h"
 #include "plan_store.h"
 #include "server_options.h"
@@ -17,23 +22,40 @@ namespace vsplan::service {
 
 class HttpService {
  public:
-  HttpService(const ServerOptions& options, WorkerPool& pool, PlanStore& store, Metrics& metrics);
-  // Routes, error handlers, the request log and the socket settings.
-  void Register(httplib::Server& server);
+  // `front` gives the connection gauges of /metrics (nullptr: none).
+  HttpService(const ServerOptions& options, WorkerPool& pool, PlanStore& store, Metrics& metrics,
+              const FrontCounters* front);
+
+  // The whole response to a complete request; called on a lane thread.
+  std::string Respond(const FramedRequest& request);
+  // The whole response to a request the front refuses; called on the front
+  // thread, it only formats, logs and counts.
+  std::string Refuse(const Refusal& refusal);
+  // Whether a request goes to the operations lane (health, readiness,
+  // metrics: cheap, never waiting for a planning worker).
+  static bool IsOperationsRequest(const RequestHead& head);
 
  private:
+  void RegisterRoutes();
   void PostPlan(const httplib::Request& request, httplib::Response& response);
+  void PlanWithWorker(const std::string& body, httplib::Response& response);
   void GetPlan(const httplib::Request& request, httplib::Response& response);
   void GetPlot(const httplib::Request& request, httplib::Response& response);
   void GetReady(const httplib::Request& request, httplib::Response& response);
   void GetMetrics(const httplib::Request& request, httplib::Response& response);
   void AnswerWorker(const std::string& answer, httplib::Response& response);
-  void Log(const httplib::Request& request, const httplib::Response& response);
+  httplib::Server::HandlerResponse BeforeRouting(const httplib::Request& request, httplib::Response& response);
+  void Log(const std::string& method, const std::string& path, int status, double seconds);
 
   const ServerOptions& options_;
   WorkerPool& pool_;
   PlanStore& store_;
   Metrics& metrics_;
+  const FrontCounters* front_;
+  AccessControl access_;
+  // Plan requests in the pool now (planning or waiting for a worker).
+  std::atomic<int> plans_pending_{0};
+  HttplibAdapter server_;
 };
 
 // The OpenAPI document, embedded at build time from api/openapi.yaml.

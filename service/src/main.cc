@@ -1,26 +1,39 @@
-// vsplan-server: the HTTP/JSON planning service. Starts the
-// planning worker processes, serves the v1 routes (http_service.h) and stops
-// cleanly on SIGTERM or SIGINT: requests in flight finish, then the workers
-// are closed and the process exits 0. Run as `vsplan-server --worker-fd=N`
-// it is a planning worker (planning_worker.h), which the server starts itself.
+// vsplan-server: the HTTP/JSON planning service. Starts the planning worker
+// processes, reads every connection on one front thread (http_front.h),
+// answers requests on two lanes of threads (lane.h: health, readiness and
+// metrics on a reserved one) and stops cleanly on SIGTERM or SIGINT: it
+// stops accepting, answers every request it has accepted (within
+// --drain-timeout-ms), closes the workers and exits 0. Run as
+// `vsplan-server --worker-fd=N [--worker-memory-bytes=B]` it is a planning
+// worker (planning_worker.h), which the server starts itself.
 
-#include <httplib.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <climits>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <thread>
 
+#include "http_front.h"
 #include "http_service.h"
+#include "lane.h"
 #include "planning_worker.h"
 #include "server_options.h"
 
 namespace {
 
 using namespace vsplan::service;
+
+// Threads reserved for /healthz, /readyz and /metrics: two, so that one slow
+// metrics scrape never delays a health probe.
+constexpr int kOperationsThreads = 2;
+// Descriptors beyond the connections: listener, epoll, eventfd, reserve,
+// worker sockets, standard streams.
+constexpr rlim_t kSpareDescriptors = 64;
 
 std::string SelfExecutable() {
   char path[PATH_MAX];
@@ -38,20 +51,57 @@ sigset_t TerminationSignals() {
   return signals;
 }
 
+// The soft descriptor limit (often 1024) raised towards the hard one, so
+// that --max-connections can be reached.
+void RaiseDescriptorLimit(const ServerOptions& options) {
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_NOFILE, &limit) != 0) return;
+  const rlim_t wanted = static_cast<rlim_t>(options.max_connections) + 2 * options.workers + kSpareDescriptors;
+  if (limit.rlim_cur >= wanted) return;
+  limit.rlim_cur = limit.rlim_max == RLIM_INFINITY ? wanted : std::min(wanted, limit.rlim_max);
+  ::setrlimit(RLIMIT_NOFILE, &limit);
+}
+
+FrontOptions FrontOptionsOf(const ServerOptions& options) {
+  FrontOptions front;
+  front.max_connections = options.max_connections;
+  front.header_timeout_ms = options.header_timeout_ms;
+  front.body_timeout_ms = options.body_timeout_ms;
+  front.keep_alive_timeout_ms = options.keep_alive_timeout_ms;
+  front.write_timeout_ms = options.write_timeout_ms;
+  front.max_requests_per_connection = options.max_requests_per_connection;
+  front.drain_timeout_ms = options.drain_timeout_ms;
+  front.framing.max_body_bytes = options.max_body_bytes;
+  front.framing.max_header_bytes = options.max_header_bytes;
+  front.framing.max_header_fields = options.max_header_fields;
+  return front;
+}
+
 int Serve(const ServerOptions& options) {
   ::signal(SIGPIPE, SIG_IGN);
   // Every thread inherits the blocked set; one thread takes the signals.
   const sigset_t signals = TerminationSignals();
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-  WorkerPool pool(SelfExecutable(), options.workers);
-  PlanStore store(options.plan_store_size);
+  RaiseDescriptorLimit(options);
+  WorkerPool pool(SelfExecutable(), options.workers, options.worker_memory_bytes);
+  PlanStore store(options.plan_store_size, options.plan_store_bytes);
   Metrics metrics;
-  httplib::Server server;
-  HttpService service(options, pool, store, metrics);
-  service.Register(server);
-  const int port = options.port == 0 ? server.bind_to_any_port(options.host) : options.port;
-  if (port <= 0 || (options.port != 0 && !server.bind_to_port(options.host, port))) {
-    std::fprintf(stderr, "vsplan-server: cannot listen on %s:%d\n", options.host.c_str(), options.port);
+  Lane operations_lane(kOperationsThreads);
+  Lane request_lane(options.threads);
+  std::optional<HttpService> service;
+  HttpFront front(
+      FrontOptionsOf(options),
+      [&](FramedRequest request, HttpFront::Done done) {
+        Lane& lane = HttpService::IsOperationsRequest(request.head) ? operations_lane : request_lane;
+        lane.Submit(
+            [&service, request = std::move(request), done = std::move(done)] { done(service->Respond(request)); });
+      },
+      [&](const Refusal& refusal) { return service->Refuse(refusal); });
+  service.emplace(options, pool, store, metrics, &front.counters());
+  const int port = front.Listen(options.host, options.port);
+  if (port <= 0) {
+    std::fprintf(stderr, "vsplan-server: cannot listen on %s:%d: %s\n", options.host.c_str(), options.port,
+                 std::strerror(errno));
     pool.Shutdown();
     return 1;
   }
@@ -60,26 +110,42 @@ int Serve(const ServerOptions& options) {
   std::thread stopper([&] {
     int signal = 0;
     sigwait(&signals, &signal);
-    server.stop();  // requests in flight finish; listen_after_bind returns
+    front.Drain();
   });
-  server.listen_after_bind();
-  ::kill(::getpid(), SIGTERM);  // wakes the stopper if listening ended otherwise
+  front.Run();
+  ::kill(::getpid(), SIGTERM);  // wakes the stopper if serving ended otherwise
   stopper.join();
+  // Requests the drain deadline cut off wake from their workers' sockets
+  // closing; the lanes then finish (their answers go nowhere).
   pool.Shutdown();
+  request_lane.Shutdown();
+  operations_lane.Shutdown();
   return 0;
+}
+
+bool ParseWorkerArguments(int argc, char** argv, int* fd, std::size_t* memory_limit_bytes) {
+  if (argc < 2 || std::strncmp(argv[1], "--worker-fd=", 12) != 0) return false;
+  *fd = std::atoi(argv[1] + 12);
+  *memory_limit_bytes = 0;
+  if (argc > 2 && std::strncmp(argv[2], "--worker-memory-bytes=", 22) == 0)
+    *memory_limit_bytes = std::strtoull(argv[2] + 22, nullptr, 10);
+  return true;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 2 && std::strncmp(argv[1], "--worker-fd=", 12) == 0) return RunPlanningWorker(std::atoi(argv[1] + 12));
+  int worker_fd = -1;
+  std::size_t memory_limit_bytes = 0;
+  if (ParseWorkerArguments(argc, argv, &worker_fd, &memory_limit_bytes))
+    return RunPlanningWorker(worker_fd, memory_limit_bytes);
   const ParsedOptions parsed = ParseServerOptions(argc, argv);
   if (parsed.help) {
-    std::fputs(kServerUsage, stdout);
+    std::fputs(ServerUsage().c_str(), stdout);
     return 0;
   }
   if (!parsed.options) {
-    std::fprintf(stderr, "vsplan-server: %s\n\n%s", parsed.message.c_str(), kServerUsage);
+    std::fprintf(stderr, "vsplan-server: %s\n\n%s", parsed.message.c_str(), ServerUsage().c_str());
     return 2;
   }
   return Serve(*parsed.options);

@@ -84,8 +84,24 @@ std::string Metrics::Render(const Gauges& gauges) const {
   gauge("vsplan_idle_workers", "Planning worker processes waiting for a request.", std::to_string(gauges.idle_workers));
   gauge("vsplan_worker_crashes_total", "Planning workers that died on a request (answered 500 solver_crashed).",
         std::to_string(gauges.worker_crashes), "counter");
-  gauge("vsplan_worker_restarts_total", "Planning workers replaced (crashed or killed at a deadline).",
+  gauge("vsplan_worker_restarts_total",
+        "Planning workers replaced (crashed, killed at a deadline, or found dead idle).",
         std::to_string(gauges.worker_restarts), "counter");
+  gauge("vsplan_worker_retries_total",
+        "Plan requests sent again to another worker because theirs died before taking them.",
+        std::to_string(gauges.worker_retries), "counter");
+  gauge("vsplan_plan_store_bytes", "Bytes of the plans held in the store.", std::to_string(gauges.plan_store_bytes));
+  gauge("vsplan_plan_store_capacity_bytes", "Bytes of plans the store holds before dropping the least recently used.",
+        std::to_string(gauges.plan_store_capacity_bytes));
+  gauge("vsplan_plans_pending", "Plan requests planning or waiting for a worker.",
+        std::to_string(gauges.plans_pending));
+  gauge("vsplan_http_connections", "Client connections open.", std::to_string(gauges.connections_open));
+  gauge("vsplan_http_connections_accepted_total", "Client connections accepted.",
+        std::to_string(gauges.connections_accepted), "counter");
+  gauge("vsplan_http_connections_refused_total", "Connections refused (503) because --max-connections were open.",
+        std::to_string(gauges.connections_refused), "counter");
+  gauge("vsplan_http_connections_evicted_total", "Idle connections closed to make room for a new one.",
+        std::to_string(gauges.connections_evicted), "counter");
   return out;
 }
 

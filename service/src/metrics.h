@@ -1,8 +1,8 @@
 #pragma once
 // The server's Prometheus metrics (text format 0.0.4): requests by route,
 // method and status, request latency and solver time histograms, plans by
-// status and method, worker crashes, deadline overruns, and gauges given at
-// render time (plan store size, workers). Thread-safe.
+// status and method, and the gauges and counters given at render time (plan
+// store, workers, pending plans, connections). Thread-safe.
 
 #include <array>
 #include <map>
@@ -15,10 +15,18 @@ namespace vsplan::service {
 struct Gauges {
   std::size_t plan_store_size = 0;
   std::size_t plan_store_capacity = 0;
+  std::size_t plan_store_bytes = 0;
+  std::size_t plan_store_capacity_bytes = 0;
   int workers = 0;
   int idle_workers = 0;
   long long worker_crashes = 0;
   long long worker_restarts = 0;
+  long long worker_retries = 0;
+  int plans_pending = 0;
+  long long connections_open = 0;
+  long long connections_accepted = 0;
+  long long connections_refused = 0;
+  long long connections_evicted = 0;
 };
 
 class Metrics {

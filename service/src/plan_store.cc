@@ -4,7 +4,8 @@
 
 namespace vsplan::service {
 
-PlanStore::PlanStore(std::size_t capacity) : capacity_(capacity), random_(std::random_device{}()) {}
+PlanStore::PlanStore(std::size_t capacity, std::size_t capacity_bytes)
+    : capacity_(capacity), capacity_bytes_(capacity_bytes), random_(std::random_device{}()) {}
 
 std::string PlanStore::NewId() {
   const std::lock_guard<std::mutex> lock(mutex_);
@@ -15,11 +16,15 @@ std::string PlanStore::NewId() {
 }
 
 void PlanStore::Put(const std::string& id, std::shared_ptr<const std::string> body) {
+  if (body->size() > capacity_bytes_) return;
   const std::lock_guard<std::mutex> lock(mutex_);
   recency_.push_front(id);
+  bytes_ += body->size();
   entries_[id] = {std::move(body), recency_.begin()};
-  while (entries_.size() > capacity_) {
-    entries_.erase(recency_.back());
+  while (entries_.size() > capacity_ || bytes_ > capacity_bytes_) {
+    const auto oldest = entries_.find(recency_.back());
+    bytes_ -= oldest->second.body->size();
+    entries_.erase(oldest);
     recency_.pop_back();
   }
 }
@@ -35,6 +40,11 @@ std::shared_ptr<const std::string> PlanStore::Find(const std::string& id) {
 std::size_t PlanStore::size() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return entries_.size();
+}
+
+std::size_t PlanStore::bytes() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return bytes_;
 }
 
 }  // namespace vsplan::service

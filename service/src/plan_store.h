@@ -1,6 +1,8 @@
 #pragma once
-// The plans the server has made, by id, bounded: when full the least
-// recently used plan (stored or fetched) is dropped. Thread-safe.
+// The plans the server has made, by id, bounded in count and in bytes: when
+// either bound is passed the least recently used plan (stored or fetched)
+// is dropped. A plan larger than the byte bound is answered but not kept.
+// Thread-safe.
 
 #include <cstddef>
 #include <list>
@@ -15,7 +17,7 @@ namespace vsplan::service {
 
 class PlanStore {
  public:
-  explicit PlanStore(std::size_t capacity);
+  PlanStore(std::size_t capacity, std::size_t capacity_bytes);
 
   // Stores the plan body (JSON text, with its "id") under a fresh id, made
   // by `make_body(id)`; returns the id and the body (which a concurrent
@@ -29,13 +31,16 @@ class PlanStore {
   }
   std::shared_ptr<const std::string> Find(const std::string& id);
   std::size_t size() const;
+  std::size_t bytes() const;
   std::size_t capacity() const { return capacity_; }
+  std::size_t capacity_bytes() const { return capacity_bytes_; }
 
  private:
   std::string NewId();
   void Put(const std::string& id, std::shared_ptr<const std::string> body);
 
   const std::size_t capacity_;
+  const std::size_t capacity_bytes_;
   mutable std::mutex mutex_;
   std::mt19937_64 random_;
   std::list<std::string> recency_;  // most recent first
@@ -44,6 +49,7 @@ class PlanStore {
     std::list<std::string>::iterator position;
   };
   std::unordered_map<std::string, Entry> entries_;
+  std::size_t bytes_ = 0;  // of the bodies held
 };
 
 }  // namespace vsplan::service

@@ -1,9 +1,12 @@
 #include "planning_worker.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
+#include <new>
 #include <nlohmann/json.hpp>
 
 #include "frame_io.h"
@@ -32,9 +35,8 @@ void MaybeInjectCrash(PlannerMethod method) {
   if (crash_on != nullptr && PlannerMethodName(method) == crash_on) std::abort();
 }
 
-}  // namespace
-
-std::string AnswerPlanRequest(const std::string& request_frame) {
+// The answer to a request frame; allocation failures propagate.
+std::string Answer(const std::string& request_frame) {
   const std::size_t newline = request_frame.find('\n');
   if (newline == std::string::npos) return Failure(500, "internal_error", "malformed worker frame");
   const double budget_ms = std::strtod(request_frame.substr(0, newline).c_str(), nullptr);
@@ -66,7 +68,24 @@ std::string AnswerPlanRequest(const std::string& request_frame) {
   return header.dump(-1, ' ', false, kReplace) + "\n" + encoded.dump(-1, ' ', false, kReplace);
 }
 
-int RunPlanningWorker(int fd) {
+}  // namespace
+
+std::string AnswerPlanRequest(const std::string& request_frame) {
+  try {
+    return Answer(request_frame);
+  } catch (const std::bad_alloc&) {
+    return Failure(507, "out_of_memory",
+                   "planning this request needs more memory than a worker may use (--worker-memory-bytes)");
+  } catch (const std::exception& error) {
+    return Failure(500, "internal_error", std::string("the planning worker failed: ") + error.what());
+  }
+}
+
+int RunPlanningWorker(int fd, std::size_t memory_limit_bytes) {
+  if (memory_limit_bytes > 0) {
+    const rlimit limit{memory_limit_bytes, memory_limit_bytes};
+    if (::setrlimit(RLIMIT_AS, &limit) != 0) std::perror("vsplan-server worker: setrlimit(RLIMIT_AS)");
+  }
   std::string request;
   while (ReadFrame(fd, &request) == FrameStatus::kOk) {
     if (WriteFrame(fd, AnswerPlanRequest(request)) != FrameStatus::kOk) break;

@@ -12,6 +12,33 @@ std::string TitleOf(const std::string& code) {
   return title;
 }
 
+// The reason phrases (RFC 9110 §15) of the statuses answered without
+// cpp-httplib.
+const char* ReasonPhrase(int status) {
+  switch (status) {
+    case 400:
+      return "Bad Request";
+    case 404:
+      return "Not Found";
+    case 405:
+      return "Method Not Allowed";
+    case 408:
+      return "Request Timeout";
+    case 411:
+      return "Length Required";
+    case 413:
+      return "Content Too Large";
+    case 414:
+      return "URI Too Long";
+    case 431:
+      return "Request Header Fields Too Large";
+    case 503:
+      return "Service Unavailable";
+    default:
+      return "Error";
+  }
+}
+
 }  // namespace
 
 nlohmann::json ProblemBody(const Problem& problem) {
@@ -29,6 +56,17 @@ void WriteProblem(httplib::Response& response, const Problem& problem) {
   response.status = problem.status;
   response.set_content(ProblemBody(problem).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
                        kProblemContentType);
+}
+
+std::string ProblemResponse(const Problem& problem, const std::vector<std::pair<std::string, std::string>>& fields,
+                            bool close_connection) {
+  const std::string body = ProblemBody(problem).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  std::string response = "HTTP/1.1 " + std::to_string(problem.status) + " " + ReasonPhrase(problem.status) + "\r\n";
+  response += std::string("Content-Type: ") + kProblemContentType + "\r\n";
+  response += "Content-Length: " + std::to_string(body.size()) + "\r\n";
+  if (close_connection) response += "Connection: close\r\n";
+  for (const auto& [name, value] : fields) response += name + ": " + value + "\r\n";
+  return response + "\r\n" + body;
 }
 
 }  // namespace vsplan::service

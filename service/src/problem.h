@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace vsplan::service {
 
@@ -22,5 +24,10 @@ inline constexpr const char* kProblemContentType = "application/problem+json";
 
 nlohmann::json ProblemBody(const Problem& problem);
 void WriteProblem(httplib::Response& response, const Problem& problem);
+
+// The whole HTTP/1.1 response of a problem that is answered without
+// cpp-httplib (the front's refusals), with `fields` added.
+std::string ProblemResponse(const Problem& problem, const std::vector<std::pair<std::string, std::string>>& fields,
+                            bool close_connection);
 
 }  // namespace vsplan::service

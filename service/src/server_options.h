@@ -1,12 +1,9 @@
 #pragma once
 // vsplan-server's settings from flags and environment variables (flags win):
-//   --host / VSPLAN_HOST                       default 127.0.0.1
-//   --port / VSPLAN_PORT                       default 8080; 0 picks a free port (printed)
-//   --threads / VSPLAN_THREADS                 HTTP threads, default: the number of cores
-//   --workers / VSPLAN_WORKERS                 planning worker processes, default: the number of cores
-//   --max-body-bytes / VSPLAN_MAX_BODY_BYTES   default 1 MiB
-//   --plan-store-size / VSPLAN_PLAN_STORE_SIZE default 1000 plans (least recently used dropped)
-//   --request-timeout-ms / VSPLAN_REQUEST_TIMEOUT_MS  default 10000
+// every flag --name also reads VSPLAN_NAME (dashes as underscores), and
+// ServerUsage() lists them all with their defaults. The API token is read
+// from VSPLAN_API_TOKEN or from the file --api-token-file names (never from
+// the command line, which other users can read).
 
 #include <cstddef>
 #include <optional>
@@ -17,11 +14,28 @@ namespace vsplan::service {
 struct ServerOptions {
   std::string host = "127.0.0.1";
   int port = 8080;
-  int threads = 1;
-  int workers = 1;
+  int threads = 64;  // the request lane: requests answered at once (most wait for a worker)
+  int workers = 1;   // planning worker processes; the default is the number of cores
   std::size_t max_body_bytes = 1 << 20;
   std::size_t plan_store_size = 1000;
+  std::size_t plan_store_bytes = 256u << 20;
   double request_timeout_ms = 10000.0;
+  int max_queued_plans = 32;  // plan requests waiting for a worker before 503 overloaded
+  std::size_t worker_memory_bytes = 2ull << 30;
+  // Connections (http_front.h).
+  int max_connections = 1024;
+  double header_timeout_ms = 10000.0;
+  double body_timeout_ms = 30000.0;
+  double keep_alive_timeout_ms = 5000.0;
+  double write_timeout_ms = 30000.0;
+  int max_requests_per_connection = 1000;
+  std::size_t max_header_bytes = 32768;
+  std::size_t max_header_fields = 100;
+  double drain_timeout_ms = 15000.0;
+  // Access (access_control.h).
+  std::string api_token;  // "" = no authentication
+  double rate_limit_rps = 0.0;
+  double rate_limit_burst = 10.0;
 };
 
 struct ParsedOptions {
@@ -31,6 +45,7 @@ struct ParsedOptions {
 };
 
 ParsedOptions ParseServerOptions(int argc, char** argv);
-extern const char* const kServerUsage;
+// The usage text: every flag, its environment variable and its default.
+std::string ServerUsage();
 
 }  // namespace vsplan::service

@@ -1,12 +1,15 @@
 #include "worker_pool.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 
@@ -19,22 +22,31 @@ namespace vsplan::service {
 namespace {
 
 constexpr int kWorkerFd = 3;
+// After Shutdown() closes their sockets, workers that are still planning
+// get this long to finish before they are killed.
+constexpr auto kShutdownGrace = std::chrono::seconds(3);
+// The supervisor re-checks for workers this often while there are none.
+constexpr auto kNoChildrenPoll = std::chrono::milliseconds(100);
 
-void Reap(pid_t pid) {
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+// An idle worker sends nothing: a socket that reads as readable, hung up or
+// in error means the worker is dead (or broken) and must not be given work.
+bool LooksDead(int fd) {
+  pollfd descriptor{fd, POLLIN, 0};
+  return ::poll(&descriptor, 1, 0) != 0;
 }
 
 }  // namespace
 
-WorkerPool::WorkerPool(std::string executable, int count) : executable_(std::move(executable)), workers_(count) {
+WorkerPool::WorkerPool(std::string executable, int count, std::size_t memory_limit_bytes)
+    : executable_(std::move(executable)), memory_limit_bytes_(memory_limit_bytes), workers_(count) {
   for (Worker& worker : workers_) Spawn(&worker);
+  supervisor_ = std::thread([this] { Supervise(); });
 }
 
 WorkerPool::~WorkerPool() { Shutdown(); }
 
 void WorkerPool::Spawn(Worker* worker) {
+  *worker = Worker{};
   int sockets[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0) {
     std::perror("vsplan-server: socketpair");
@@ -48,7 +60,8 @@ void WorkerPool::Spawn(Worker* worker) {
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, child_end, kWorkerFd);
   std::string fd_flag = "--worker-fd=" + std::to_string(kWorkerFd);
-  char* argv[] = {executable_.data(), fd_flag.data(), nullptr};
+  std::string memory_flag = "--worker-memory-bytes=" + std::to_string(memory_limit_bytes_);
+  char* argv[] = {const_cast<char*>(executable_.c_str()), fd_flag.data(), memory_flag.data(), nullptr};
   // Workers get their own process group (a terminal's ^C goes to the server,
   // which finishes its requests before closing them) and no blocked signals.
   posix_spawnattr_t attributes;
@@ -68,28 +81,88 @@ void WorkerPool::Spawn(Worker* worker) {
     ::close(sockets[0]);
     return;
   }
-  *worker = {pid, sockets[0], false};
+  worker->pid = pid;
+  worker->fd = sockets[0];
+  children_changed_.notify_all();
 }
 
-void WorkerPool::Replace(Worker* worker, bool kill_first) {
-  if (kill_first && worker->pid > 0) ::kill(worker->pid, SIGKILL);
+void WorkerPool::Retire(Worker* worker) {
+  // The supervisor reaps it; until then its pid cannot be reused.
+  if (!worker->exited && worker->pid > 0) ::kill(worker->pid, SIGKILL);
   if (worker->fd >= 0) ::close(worker->fd);
-  if (worker->pid > 0) Reap(worker->pid);
   *worker = Worker{};
-  Spawn(worker);
+}
+
+// ----------------------------------------------------------- supervision
+
+void WorkerPool::Supervise() {
+  while (true) {
+    siginfo_t info{};
+    // WNOWAIT: the child stays a zombie (its pid reserved) until ReapExited
+    // has marked it under the lock, so no kill() can reach a reused pid.
+    if (::waitid(P_ALL, 0, &info, WEXITED | WNOWAIT) == 0) {
+      if (info.si_pid > 0) ReapExited(info.si_pid);
+      continue;
+    }
+    if (errno == EINTR) continue;
+    std::unique_lock<std::mutex> lock(mutex_);  // ECHILD: no worker runs now
+    if (shut_down_) return;
+    children_changed_.wait_for(lock, kNoChildrenPoll);
+  }
+}
+
+void WorkerPool::ReapExited(pid_t pid) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    for (Worker& worker : workers_) {
+      if (worker.pid != pid || worker.exited) continue;
+      worker.exited = true;
+      // A busy worker is replaced by the request that was using it (it sees
+      // the socket close); an idle one is replaced now.
+      if (!worker.busy && !shut_down_) {
+        Retire(&worker);
+        Spawn(&worker);
+        ++restarts_;
+      }
+      break;
+    }
+    ::waitpid(pid, nullptr, WNOHANG);
+  }
+  idle_changed_.notify_all();
+  children_changed_.notify_all();
+}
+
+// ------------------------------------------------------------- requests
+
+WorkerPool::Worker* WorkerPool::TakeLiveIdleWorker() {
+  for (Worker& worker : workers_) {
+    if (worker.busy || worker.fd < 0) continue;
+    if (worker.exited || LooksDead(worker.fd)) {
+      Retire(&worker);
+      if (!shut_down_) Spawn(&worker);
+      ++restarts_;
+      if (worker.fd < 0) continue;
+    }
+    worker.busy = true;
+    return &worker;
+  }
+  return nullptr;
 }
 
 WorkerPool::Worker* WorkerPool::AcquireIdle(Clock::time_point deadline) {
   std::unique_lock<std::mutex> lock(mutex_);
-  while (true) {
-    for (Worker& worker : workers_) {
-      if (!worker.busy && worker.fd >= 0) {
-        worker.busy = true;
-        return &worker;
-      }
-    }
-    if (shut_down_ || idle_changed_.wait_until(lock, deadline) == std::cv_status::timeout) return nullptr;
+  const std::uint64_t ticket = next_ticket_++;
+  waiting_.push_back(ticket);
+  Worker* acquired = nullptr;
+  while (!shut_down_) {
+    // First come, first served: only the oldest waiter takes a worker.
+    if (waiting_.front() == ticket && (acquired = TakeLiveIdleWorker()) != nullptr) break;
+    if (idle_changed_.wait_until(lock, deadline) == std::cv_status::timeout) break;
   }
+  waiting_.erase(std::find(waiting_.begin(), waiting_.end(), ticket));
+  lock.unlock();
+  idle_changed_.notify_all();  // the next in line may take the next worker
+  return acquired;
 }
 
 void WorkerPool::Release(Worker* worker) {
@@ -97,43 +170,67 @@ void WorkerPool::Release(Worker* worker) {
     const std::lock_guard<std::mutex> lock(mutex_);
     worker->busy = false;
   }
-  idle_changed_.notify_one();
+  idle_changed_.notify_all();
+}
+
+WorkerPool::Send WorkerPool::SendToIdleWorker(const std::string& request, Clock::time_point deadline, Worker** worker) {
+  *worker = AcquireIdle(deadline);
+  if (*worker == nullptr) return Send::kNoWorker;
+  if (WriteFrame((*worker)->fd, request) == FrameStatus::kOk) return Send::kSent;
+  // The worker died before it read the request: nothing was started.
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    Retire(*worker);
+    if (!shut_down_) Spawn(*worker);
+    ++restarts_;
+  }
+  idle_changed_.notify_all();
+  return Send::kWorkerGone;
 }
 
 WorkerPool::Outcome WorkerPool::Call(const std::string& request, Clock::time_point deadline, std::string* response) {
   if (size() == 0) return Outcome::kNoWorkers;
-  Worker* worker = AcquireIdle(deadline);
-  if (worker == nullptr) return Outcome::kTimeout;
-  FrameStatus status = WriteFrame(worker->fd, request);
-  if (status == FrameStatus::kOk) status = ReadFrame(worker->fd, response, deadline);
+  Worker* worker = nullptr;
+  Send sent = SendToIdleWorker(request, deadline, &worker);
+  if (sent == Send::kWorkerGone) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      ++retries_;
+    }
+    sent = SendToIdleWorker(request, deadline, &worker);
+  }
+  if (sent == Send::kNoWorker) return Outcome::kTimeout;
+  if (sent == Send::kWorkerGone) return Outcome::kCrashed;
+  const FrameStatus status = ReadFrame(worker->fd, response, deadline);
   if (status == FrameStatus::kOk) {
     Release(worker);
     return Outcome::kAnswered;
   }
   // A late or dead worker is replaced (the busy flag keeps others off it).
   const bool timed_out = status == FrameStatus::kTimeout;
-  Replace(worker, /*kill_first=*/true);
   {
     const std::lock_guard<std::mutex> lock(mutex_);
+    Retire(worker);
+    if (!shut_down_) Spawn(worker);
     ++restarts_;
     if (!timed_out) ++crashes_;
   }
-  Release(worker);
+  idle_changed_.notify_all();
   return timed_out ? Outcome::kTimeout : Outcome::kCrashed;
 }
 
+// ---------------------------------------------------------------- state
+
 int WorkerPool::size() const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  int alive = 0;
-  for (const Worker& worker : workers_) alive += worker.fd >= 0;
-  return alive;
+  return static_cast<int>(
+      std::count_if(workers_.begin(), workers_.end(), [](const Worker& w) { return w.fd >= 0 && !w.exited; }));
 }
 
 int WorkerPool::idle() const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  int idle = 0;
-  for (const Worker& worker : workers_) idle += worker.fd >= 0 && !worker.busy;
-  return idle;
+  return static_cast<int>(std::count_if(workers_.begin(), workers_.end(),
+                                        [](const Worker& w) { return w.fd >= 0 && !w.exited && !w.busy; }));
 }
 
 long long WorkerPool::crashes() const {
@@ -146,22 +243,37 @@ long long WorkerPool::restarts() const {
   return restarts_;
 }
 
+long long WorkerPool::retries() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return retries_;
+}
+
 void WorkerPool::Shutdown() {
-  std::vector<Worker> workers;
   {
-    const std::lock_guard<std::mutex> lock(mutex_);
+    std::unique_lock<std::mutex> lock(mutex_);
     if (shut_down_) return;
     shut_down_ = true;
-    workers = workers_;
-    for (Worker& worker : workers_) worker = Worker{};
+    for (Worker& worker : workers_) {
+      if (worker.fd < 0) continue;
+      // An idle worker sees EOF and exits. A busy one's socket is shut, not
+      // closed: the thread waiting on it wakes (EOF) and closes it itself.
+      if (worker.busy) {
+        ::shutdown(worker.fd, SHUT_RDWR);
+      } else {
+        ::close(worker.fd);
+        worker.fd = -1;
+      }
+    }
+    idle_changed_.notify_all();
+    children_changed_.wait_for(lock, kShutdownGrace, [this] {
+      return std::all_of(workers_.begin(), workers_.end(), [](const Worker& w) { return w.pid <= 0 || w.exited; });
+    });
+    for (Worker& worker : workers_) {
+      if (worker.pid > 0 && !worker.exited) ::kill(worker.pid, SIGKILL);
+    }
   }
-  idle_changed_.notify_all();
-  for (const Worker& worker : workers) {
-    if (worker.fd >= 0) ::close(worker.fd);  // the worker sees EOF and exits
-  }
-  for (const Worker& worker : workers) {
-    if (worker.pid > 0) Reap(worker.pid);
-  }
+  children_changed_.notify_all();
+  if (supervisor_.joinable()) supervisor_.join();
 }
 
 }  // namespace vsplan::service

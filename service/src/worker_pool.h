@@ -4,13 +4,29 @@
 // CSDP (not thread-safe) never share a process, and a worker that dies
 // (segfault, abort, CSDP's exit()) or overruns its deadline is replaced
 // without affecting the server. Thread-safe.
+//
+// Supervision: a supervisor thread waits for any worker to exit (waitid, the
+// event SIGCHLD reports, without a process-wide signal handler), reaps it at
+// once (no zombies) and replaces an idle one immediately, so /readyz counts
+// only live workers. A worker is checked once more when it is handed a
+// request (a dead one's socket reads as hung up) and replaced then; a
+// request whose worker turns out dead before it took the request (the write
+// fails) is sent once to another worker. Requests wait for a worker in
+// arrival order.
+//
+// Memory: each worker runs under RLIMIT_AS = `memory_limit_bytes`; an
+// allocation beyond it fails inside the worker, which answers 507
+// out_of_memory and lives on (planning_worker.h).
 
 #include <sys/types.h>
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
+#include <deque>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace vsplan::service {
@@ -19,8 +35,9 @@ class WorkerPool {
  public:
   using Clock = std::chrono::steady_clock;
 
-  // Starts `count` workers: `executable` run with --worker-fd=3.
-  WorkerPool(std::string executable, int count);
+  // Starts `count` workers: `executable` run with --worker-fd=3 and
+  // --worker-memory-bytes=`memory_limit_bytes`.
+  WorkerPool(std::string executable, int count, std::size_t memory_limit_bytes);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
@@ -39,7 +56,9 @@ class WorkerPool {
   int idle() const;
   long long crashes() const;
   long long restarts() const;
-  // Closes every worker's socket and reaps them (the workers exit on EOF).
+  long long retries() const;
+  // Closes every worker's socket (the workers exit on EOF), kills those that
+  // have not exited after a grace period, and reaps them.
   void Shutdown();
 
  private:
@@ -47,19 +66,34 @@ class WorkerPool {
     pid_t pid = -1;
     int fd = -1;
     bool busy = false;
+    // Reaped by the supervisor: its pid may belong to another process now,
+    // so it is never signalled again.
+    bool exited = false;
   };
-  void Spawn(Worker* worker);
-  void Replace(Worker* worker, bool kill_first);
-  Worker* AcquireIdle(Clock::time_point deadline);
-  void Release(Worker* worker);
+  enum class Send { kSent, kWorkerGone, kNoWorker };
 
-  std::string executable_;
+  void Spawn(Worker* worker);
+  void Retire(Worker* worker);
+  Worker* AcquireIdle(Clock::time_point deadline);
+  Worker* TakeLiveIdleWorker();
+  void Release(Worker* worker);
+  Send SendToIdleWorker(const std::string& request, Clock::time_point deadline, Worker** worker);
+  void Supervise();
+  void ReapExited(pid_t pid);
+
+  const std::string executable_;
+  const std::size_t memory_limit_bytes_;
   mutable std::mutex mutex_;
   std::condition_variable idle_changed_;
+  std::condition_variable children_changed_;
   std::vector<Worker> workers_;
+  std::deque<std::uint64_t> waiting_;  // tickets of the callers waiting for a worker, oldest first
+  std::uint64_t next_ticket_ = 0;
   long long crashes_ = 0;
   long long restarts_ = 0;
+  long long retries_ = 0;
   bool shut_down_ = false;
+  std::thread supervisor_;
 };
 
 }  // namespace vsplan::service

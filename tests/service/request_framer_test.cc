@@ -1,0 +1,187 @@
+// RequestFramer (service/src/request_framer.h): framing, limits and the
+// normalized request handed to cpp-httplib.
+
+#include "request_framer.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace vsplan::service {
+namespace {
+
+using State = RequestFramer::State;
+
+FramingLimits SmallLimits() {
+  FramingLimits limits;
+  limits.max_request_line_bytes = 64;
+  limits.max_header_bytes = 256;
+  limits.max_header_fields = 4;
+  limits.max_body_bytes = 100;
+  return limits;
+}
+
+// Frames `input` in one call; the framer is left for inspection.
+State FrameAll(RequestFramer& framer, std::string input, std::string* rest = nullptr) {
+  const State state = framer.Consume(&input);
+  if (rest != nullptr) *rest = input;
+  return state;
+}
+
+TEST(RequestFramer, FramesAGetAndLeavesThePipelinedRequest) {
+  RequestFramer framer(SmallLimits());
+  std::string rest;
+  ASSERT_EQ(FrameAll(framer, "GET /healthz?x=1 HTTP/1.1\r\nHost: a\r\n\r\nGET /readyz HTTP/1.1\r\n", &rest),
+            State::kComplete);
+  EXPECT_EQ(framer.head().method, "GET");
+  EXPECT_EQ(framer.head().path(), "/healthz");
+  EXPECT_TRUE(framer.head().keep_alive);
+  EXPECT_EQ(rest, "GET /readyz HTTP/1.1\r\n");
+  EXPECT_EQ(framer.NormalizedRequest(), "GET /healthz?x=1 HTTP/1.1\r\nHost: a\r\nContent-Length: 0\r\n\r\n");
+}
+
+TEST(RequestFramer, ByteByByteGivesTheSameRequest) {
+  const std::string request = "POST /v1/plans HTTP/1.1\r\nHost: a\r\nContent-Length: 5\r\n\r\nhello";
+  RequestFramer framer(SmallLimits());
+  std::string input;
+  State state = State::kHead;
+  for (char c : request) {
+    ASSERT_NE(state, State::kComplete);
+    input += c;
+    state = framer.Consume(&input);
+  }
+  ASSERT_EQ(state, State::kComplete);
+  EXPECT_EQ(framer.body(), "hello");
+  EXPECT_TRUE(input.empty());
+}
+
+TEST(RequestFramer, DecodesChunkedBodiesWithExtensionsAndTrailers) {
+  RequestFramer framer(SmallLimits());
+  ASSERT_EQ(FrameAll(framer,
+                     "POST /v1/plans HTTP/1.1\r\nHost: a\r\nTransfer-Encoding: chunked\r\n\r\n"
+                     "5;name=value\r\nhello\r\n0006\r\n world\r\n0\r\nX-Trailer: t\r\n\r\n"),
+            State::kComplete);
+  EXPECT_EQ(framer.body(), "hello world");
+  const std::string normalized = framer.NormalizedRequest();
+  EXPECT_EQ(normalized.find("Transfer-Encoding"), std::string::npos);
+  EXPECT_NE(normalized.find("Content-Length: 11\r\n\r\nhello world"), std::string::npos);
+}
+
+TEST(RequestFramer, RefusesAnOversizedContentLengthBeforeTheBody) {
+  RequestFramer framer(SmallLimits());
+  ASSERT_EQ(FrameAll(framer, "POST /v1/plans HTTP/1.1\r\nHost: a\r\nContent-Length: 101\r\n\r\n"), State::kFailed);
+  EXPECT_EQ(framer.error().status, 413);
+  EXPECT_EQ(framer.error().code, "payload_too_large");
+  EXPECT_TRUE(framer.head_parsed());
+}
+
+TEST(RequestFramer, RefusesAChunkThatPassesTheLimitBeforeItsData) {
+  RequestFramer one(SmallLimits());
+  EXPECT_EQ(FrameAll(one, "POST / HTTP/1.1\r\nHost: a\r\nTransfer-Encoding: chunked\r\n\r\n65\r\n"), State::kFailed);
+  EXPECT_EQ(one.error().status, 413);
+  RequestFramer sum(SmallLimits());
+  const std::string sixty(60, 'x');
+  EXPECT_EQ(
+      FrameAll(sum, "POST / HTTP/1.1\r\nHost: a\r\nTransfer-Encoding: chunked\r\n\r\n3c\r\n" + sixty + "\r\n29\r\n"),
+      State::kFailed);
+  EXPECT_EQ(sum.error().status, 413);
+  RequestFramer exact(SmallLimits());
+  EXPECT_EQ(FrameAll(exact, "POST / HTTP/1.1\r\nHost: a\r\nTransfer-Encoding: chunked\r\n\r\n3c\r\n" + sixty +
+                                "\r\n28\r\n" + std::string(40, 'y') + "\r\n0\r\n\r\n"),
+            State::kComplete);
+  EXPECT_EQ(exact.body().size(), 100u);
+}
+
+TEST(RequestFramer, WantsALengthForPostButNotForGet) {
+  RequestFramer post(SmallLimits());
+  ASSERT_EQ(FrameAll(post, "POST /v1/plans HTTP/1.1\r\nHost: a\r\n\r\n{}"), State::kFailed);
+  EXPECT_EQ(post.error().status, 411);
+  RequestFramer get(SmallLimits());
+  EXPECT_EQ(FrameAll(get, "GET / HTTP/1.1\r\nHost: a\r\n\r\n"), State::kComplete);
+}
+
+TEST(RequestFramer, RefusesLongRequestLinesAndLargeHeads) {
+  RequestFramer line(SmallLimits());
+  EXPECT_EQ(FrameAll(line, "GET /" + std::string(70, 'a')), State::kFailed);  // no CRLF yet: refused already
+  EXPECT_EQ(line.error().status, 414);
+  RequestFramer fields(SmallLimits());
+  EXPECT_EQ(FrameAll(fields, "GET / HTTP/1.1\r\nHost: a\r\nA: 1\r\nB: 2\r\nC: 3\r\nD: 4\r\n\r\n"), State::kFailed);
+  EXPECT_EQ(fields.error().status, 431);
+  RequestFramer head(SmallLimits());
+  EXPECT_EQ(FrameAll(head, "GET / HTTP/1.1\r\nHost: a\r\nA: " + std::string(300, 'v')), State::kFailed);
+  EXPECT_EQ(head.error().status, 431);
+}
+
+TEST(RequestFramer, RefusesWhatCouldBeFramedTwoWays) {
+  const std::string cases[] = {
+      "GET / HTTP/1.1\nHost: a\r\n\r\n",               // bare LF
+      "GET / HTTP/1.1\r\nHost : a\r\n\r\n",            // space before the colon
+      "GET / HTTP/1.1\r\nHost: a\r\n folded\r\n\r\n",  // obsolete folding
+      "POST / HTTP/1.1\r\nHost: a\r\nContent-Length: 3\r\nTransfer-Encoding: chunked\r\n\r\n",  // both lengths
+      "POST / HTTP/1.1\r\nHost: a\r\nContent-Length: 3\r\nContent-Length: 4\r\n\r\n",           // two lengths
+      "POST / HTTP/1.1\r\nHost: a\r\nContent-Length: +3\r\n\r\n",                               // not digits
+      "POST / HTTP/1.1\r\nHost: a\r\nTransfer-Encoding: gzip, chunked\r\n\r\n",                 // another coding
+      "POST / HTTP/1.0\r\nTransfer-Encoding: chunked\r\n\r\n",                                  // chunked in 1.0
+      "GET / HTTP/1.1\r\n\r\n",                                                                 // no Host
+      "GET / HTTP/1.1\r\nHost: a\r\nHost: b\r\n\r\n",                                           // two Hosts
+      "GET / HTTP/2.0\r\nHost: a\r\n\r\n",                                                      // version
+      "GET http://a/ HTTP/1.1\r\nHost: a\r\n\r\n",                                              // absolute form
+      "GET  / HTTP/1.1\r\nHost: a\r\n\r\n",                                                     // two spaces
+      "G(T / HTTP/1.1\r\nHost: a\r\n\r\n",                                                      // method not a token
+      "POST / HTTP/1.1\r\nHost: a\r\nTransfer-Encoding: chunked\r\n\r\nzz\r\n",                 // chunk size
+      "POST / HTTP/1.1\r\nHost: a\r\nTransfer-Encoding: chunked\r\n\r\n1\r\nab\r\n",            // chunk longer
+  };
+  for (const std::string& request : cases) {
+    RequestFramer framer(SmallLimits());
+    EXPECT_EQ(FrameAll(framer, request), State::kFailed) << request;
+    EXPECT_EQ(framer.error().status, 400) << request;
+  }
+}
+
+TEST(RequestFramer, KeepAliveFollowsVersionAndConnection) {
+  RequestFramer close(SmallLimits());
+  ASSERT_EQ(FrameAll(close, "GET / HTTP/1.1\r\nHost: a\r\nConnection: keep-alive, Close\r\n\r\n"), State::kComplete);
+  EXPECT_FALSE(close.head().keep_alive);
+  RequestFramer old(SmallLimits());
+  ASSERT_EQ(FrameAll(old, "GET / HTTP/1.0\r\nConnection: keep-alive\r\n\r\n"), State::kComplete);
+  EXPECT_FALSE(old.head().keep_alive);
+}
+
+TEST(RequestFramer, AwaitsTheBodyOfAnExpectContinueRequest) {
+  RequestFramer framer(SmallLimits());
+  ASSERT_EQ(FrameAll(framer, "POST / HTTP/1.1\r\nHost: a\r\nExpect: 100-continue\r\nContent-Length: 2\r\n\r\n"),
+            State::kBody);
+  EXPECT_TRUE(framer.head().expects_continue);
+  EXPECT_TRUE(framer.awaiting_body());
+  std::string body = "{}";
+  EXPECT_EQ(framer.Consume(&body), State::kComplete);
+  EXPECT_EQ(framer.NormalizedRequest().find("Expect"), std::string::npos);
+}
+
+TEST(RequestFramer, IgnoresEmptyLinesBeforeARequestAndCountsThemAsNothing) {
+  RequestFramer framer(SmallLimits());
+  std::string input = "\r\n\r\n";
+  EXPECT_EQ(framer.Consume(&input), State::kHead);
+  EXPECT_FALSE(framer.started());
+  input += "GET / HTTP/1.1\r\nHost: a\r\n\r\n";
+  EXPECT_EQ(framer.Consume(&input), State::kComplete);
+}
+
+TEST(RequestFramer, DropsFramingAndConnectionFieldsAClientCouldSpoof) {
+  RequestFramer framer(SmallLimits());
+  ASSERT_EQ(FrameAll(framer, "GET / HTTP/1.1\r\nHost: a\r\nREMOTE_ADDR: 10.0.0.1\r\nConnection: close\r\n\r\n"),
+            State::kComplete);
+  EXPECT_EQ(framer.NormalizedRequest(), "GET / HTTP/1.1\r\nHost: a\r\nContent-Length: 0\r\n\r\n");
+}
+
+TEST(RequestFramer, ResetFramesTheNextRequest) {
+  RequestFramer framer(SmallLimits());
+  std::string input = "GET /a HTTP/1.1\r\nHost: a\r\n\r\nGET /b HTTP/1.1\r\nHost: a\r\n\r\n";
+  ASSERT_EQ(framer.Consume(&input), State::kComplete);
+  framer.Reset();
+  ASSERT_EQ(framer.Consume(&input), State::kComplete);
+  EXPECT_EQ(framer.head().target, "/b");
+}
+
+}  // namespace
+}  // namespace vsplan::service
