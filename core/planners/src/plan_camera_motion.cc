@@ -27,7 +27,9 @@ std::optional<Error> ValidatePlannerOptions(const PlannerOptions& options) {
       return InvalidOption(name, "must be in 1.." + std::to_string(kMaxPathDegree) + ", got " + std::to_string(degree));
   }
   if (!IsPositive(options.time_limit_ms)) return InvalidOption("time_limit_ms", "must be a finite number > 0");
-  if (!IsPositive(options.sample_period_s)) return InvalidOption("sample_period_s", "must be a finite number > 0");
+  if (!(options.sample_period_s >= kMinSamplePeriodS && options.sample_period_s <= kMaxSamplePeriodS))
+    return InvalidOption("sample_period_s", "must be in [" + std::to_string(kMinSamplePeriodS) + ", " +
+                                                std::to_string(kMaxSamplePeriodS) + "] s");
   if (options.horizon_steps < 1 || options.horizon_steps > kMaxHorizonSteps)
     return InvalidOption("horizon_steps", "must be in 1.." + std::to_string(kMaxHorizonSteps) + ", got " +
                                               std::to_string(options.horizon_steps));

@@ -22,6 +22,11 @@ enum class PlannerObjective {
 
 inline constexpr int kMaxPathDegree = 4;
 inline constexpr int kMaxHorizonSteps = 1000;
+// PBVS sample periods planned with (seconds): 10 kHz to one sample a
+// minute. Far outside (1e-300 s, 1e154 s) the receding-horizon QP never
+// finishes.
+inline constexpr double kMinSamplePeriodS = 1e-4;
+inline constexpr double kMaxSamplePeriodS = 60.0;
 
 struct PlannerOptions {
   PlannerMethod method = PlannerMethod::kMaxMin;
@@ -29,7 +34,7 @@ struct PlannerOptions {
   int translation_degree = 2;  // tau, 1..kMaxPathDegree
   PlannerObjective objective = PlannerObjective::kMaxMargin;
   double time_limit_ms = 1000.0;  // wall-clock budget of the whole planning call
-  double sample_period_s = 0.02;  // PBVS: Ts of Wang (20)
+  double sample_period_s = 0.02;  // PBVS: Ts of Wang (20), kMinSamplePeriodS..kMaxSamplePeriodS
   int horizon_steps = 50;         // PBVS: N of Wang (24)
 };
 

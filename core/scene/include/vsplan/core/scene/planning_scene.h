@@ -40,11 +40,20 @@ struct PlanningScene {
   double depth_scale = 1.0;
 };
 
+// The largest metric length planned with (metres): obstacle centres and safe
+// distances, workspace offsets, the minimum depth, and the translation of a
+// metric scene. No camera cell is 10 km across,
+// and the path polynomials raise lengths to high powers: far beyond this
+// (1e154 m and up) their coefficients overflow, and the certificate's
+// interval search on such numbers never ends.
+inline constexpr double kMaxMetricLengthM = 1e4;
+
 // Checks that the constraints can be planned on the scene: scale_required when
 // obstacles, workspace limits or a minimum depth are asked without metric
 // translation (the unit-norm translation of the essential matrix makes
-// distances meaningless), invalid_constraint for a non-finite or negative
-// value or a zero normal (naming the field).
+// distances meaningless), invalid_constraint for a non-finite, negative or
+// too large (kMaxMetricLengthM) value or a zero normal (naming the field),
+// invalid_scale for a metric translation beyond kMaxMetricLengthM.
 std::optional<Error> ValidatePlanConstraints(const PlanningScene& scene, const PlanConstraints& constraints);
 
 }  // namespace vsplan
