@@ -5,6 +5,8 @@
 #include <limits>
 #include <string>
 
+#include "vsplan/core/scene/planning_scene.h"
+
 namespace vsplan::api::internal {
 namespace {
 
@@ -55,13 +57,13 @@ bool InIntegerRange(const Json& value, std::int64_t min, std::int64_t max) {
 }
 
 template <int N>
-std::optional<Eigen::Matrix<double, N, 1>> ReadFixedVector(const Field& field) {
+std::optional<Eigen::Matrix<double, N, 1>> ReadFixedVector(const Field& field, NumberRange range) {
   const std::optional<std::vector<Field>> elements = ReadArray(field, N, N);
   if (!elements) return std::nullopt;
   Eigen::Matrix<double, N, 1> vector;
   bool all_read = true;
   for (int i = 0; i < N; ++i) {
-    const std::optional<double> number = ReadNumber((*elements)[i]);
+    const std::optional<double> number = ReadNumber((*elements)[i], range);
     all_read = all_read && number.has_value();
     vector[i] = number.value_or(0.0);
   }
@@ -70,6 +72,15 @@ std::optional<Eigen::Matrix<double, N, 1>> ReadFixedVector(const Field& field) {
 }
 
 }  // namespace
+
+NumberRange MetricCoordinate() { return {-kMaxMetricLengthM, kMaxMetricLengthM, false}; }
+
+NumberRange MetricLength(bool positive) { return {0.0, kMaxMetricLengthM, positive}; }
+
+std::string QuotedExcerpt(std::string_view text) {
+  if (text.size() <= kMaxQuotedBytes) return std::string(text);
+  return std::string(text.substr(0, kMaxQuotedBytes)) + "... (" + std::to_string(text.size()) + " bytes)";
+}
 
 std::string DescribePointer(const JsonPointer& pointer) {
   return pointer.empty() ? std::string("the document") : pointer.to_string();
@@ -130,7 +141,8 @@ std::optional<std::size_t> ReadChoice(const Field& field, std::span<const std::s
   if (!text) return std::nullopt;
   const auto found = std::find(choices.begin(), choices.end(), *text);
   if (found == choices.end()) {
-    field.Report(error_codes::kInvalidValue, "must be one of " + JoinQuoted(choices) + ", got " + field.value->dump());
+    field.Report(error_codes::kInvalidValue,
+                 "must be one of " + JoinQuoted(choices) + ", got " + QuotedExcerpt(field.value->dump()));
     return std::nullopt;
   }
   return static_cast<std::size_t>(found - choices.begin());
@@ -155,8 +167,11 @@ std::optional<std::vector<Field>> ReadArray(const Field& field, std::size_t min_
   return elements;
 }
 
-std::optional<Eigen::Vector2d> ReadVector2(const Field& field) { return ReadFixedVector<2>(field); }
-std::optional<Eigen::Vector3d> ReadVector3(const Field& field) { return ReadFixedVector<3>(field); }
+std::optional<Eigen::Vector2d> ReadVector2(const Field& field) { return ReadFixedVector<2>(field, NumberRange::Any()); }
+std::optional<Eigen::Vector3d> ReadVector3(const Field& field) { return ReadFixedVector<3>(field, NumberRange::Any()); }
+std::optional<Eigen::Vector3d> ReadBoundedVector3(const Field& field, NumberRange range) {
+  return ReadFixedVector<3>(field, range);
+}
 
 std::optional<Eigen::Matrix3d> ReadMatrix3Rows(const Field& field) {
   const std::optional<std::vector<Field>> rows = ReadArray(field, 3, 3);
@@ -181,6 +196,13 @@ ObjectReader::ObjectReader(const Field& field, std::initializer_list<std::string
   is_object_ = true;
   for (const auto& [key, value] : field.value->items()) {
     if (std::find(allowed_keys.begin(), allowed_keys.end(), key) != allowed_keys.end()) continue;
+    if (key.size() > kMaxQuotedBytes) {
+      // Its pointer would quote the whole name in `field` and the message.
+      field.Report(error_codes::kUnknownField,
+                   "has a member " + QuotedExcerpt(key) + " that is not a known field (known: " +
+                       JoinQuoted(std::span<const std::string_view>(allowed_keys.begin(), allowed_keys.size())) + ")");
+      continue;
+    }
     Field{&value, field.pointer / key, field.violations}.Report(
         error_codes::kUnknownField,
         "is not a known field (known: " +

@@ -29,17 +29,30 @@ namespace vsplan::api::internal {
 using Json = nlohmann::json;
 using JsonPointer = nlohmann::json::json_pointer;
 
-// Collects violations in the order they are found.
+// Collects violations in the order they are found; the first
+// kMaxReportedViolations are kept (a document of many bad elements would
+// otherwise get an answer larger than itself), all are counted.
 class Violations {
  public:
-  void Add(ApiError error) { errors_.push_back(std::move(error)); }
-  bool empty() const { return errors_.empty(); }
-  std::size_t count() const { return errors_.size(); }
+  static constexpr std::size_t kMaxReportedViolations = 64;
+
+  void Add(ApiError error) {
+    if (errors_.size() < kMaxReportedViolations) errors_.push_back(std::move(error));
+    ++count_;
+  }
+  bool empty() const { return count_ == 0; }
+  std::size_t count() const { return count_; }
   std::vector<ApiError> Take() { return std::move(errors_); }
 
  private:
   std::vector<ApiError> errors_;
+  std::size_t count_ = 0;
 };
+
+// A client's text (a string value, a member name) as a message quotes it:
+// at most kMaxQuotedBytes, so that no answer echoes a long string.
+inline constexpr std::size_t kMaxQuotedBytes = 64;
+std::string QuotedExcerpt(std::string_view text);
 
 // One field to read. `value` is nullptr when the field is absent.
 struct Field {
@@ -84,6 +97,11 @@ struct NumberRange {
   static NumberRange NonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false}; }
 };
 
+// A coordinate in metres: within +-kMaxMetricLengthM (planning_scene.h).
+NumberRange MetricCoordinate();
+// A length in metres: in [0, kMaxMetricLengthM], or (0, ...] when positive.
+NumberRange MetricLength(bool positive);
+
 // Parses `text`. On failure reports invalid_json (syntax, duplicate key; at
 // the pointer where parsing stopped) or non_finite (a number beyond the double
 // range, e.g. 1e400, at its pointer) and returns nullopt.
@@ -108,20 +126,23 @@ std::optional<Enum> ReadEnum(const Field& field, std::span<const std::string_vie
 // The elements of an array of [min_size, max_size] elements, each as a Field.
 std::optional<std::vector<Field>> ReadArray(const Field& field, std::size_t min_size = 0,
                                             std::size_t max_size = std::numeric_limits<std::size_t>::max());
-// Exactly 2 (3) finite numbers.
+// Exactly 2 (3) finite numbers (each in `range`).
 std::optional<Eigen::Vector2d> ReadVector2(const Field& field);
 std::optional<Eigen::Vector3d> ReadVector3(const Field& field);
+std::optional<Eigen::Vector3d> ReadBoundedVector3(const Field& field, NumberRange range);
 // Three rows of three finite numbers.
 std::optional<Eigen::Matrix3d> ReadMatrix3Rows(const Field& field);
 
 // Every element of an array read with `read` (a function of const Field&
 // returning std::optional<T>); nullopt when the array or any element is bad,
 // after reporting them all.
+// An array longer than `max_size` is reported (out_of_range) before any
+// element is read.
 template <class Read>
-auto ReadArrayOf(const Field& field, Read read)
+auto ReadArrayOf(const Field& field, Read read, std::size_t max_size = std::numeric_limits<std::size_t>::max())
     -> std::optional<std::vector<typename std::invoke_result_t<Read, const Field&>::value_type>> {
   using Element = typename std::invoke_result_t<Read, const Field&>::value_type;
-  const std::optional<std::vector<Field>> elements = ReadArray(field);
+  const std::optional<std::vector<Field>> elements = ReadArray(field, 0, max_size);
   if (!elements) return std::nullopt;
   std::vector<Element> values;
   bool all_read = true;

@@ -9,8 +9,13 @@ PlanConstraints ToPlanConstraints(const std::optional<PlanConstraintsSpec>& spec
   constraints.min_depth_m = spec->min_depth_m;
   for (const ObstacleSpec& o : spec->obstacles.value_or(std::vector<ObstacleSpec>{}))
     constraints.obstacles.push_back({o.center_m, o.safe_distance_m});
-  for (const WorkspaceHalfSpaceSpec& h : spec->workspace.value_or(std::vector<WorkspaceHalfSpaceSpec>{}))
-    constraints.workspace.push_back({h.normal, h.offset_m});
+  for (const WorkspaceHalfSpaceSpec& h : spec->workspace.value_or(std::vector<WorkspaceHalfSpaceSpec>{})) {
+    // Core keeps unit normals (plan_constraints.h): normal . t >= offset is
+    // the same half-space as (normal / |n|) . t >= offset / |n|. The stable
+    // norm does not overflow for a normal of 1e200 nor vanish for 1e-200.
+    const double norm = h.normal.stableNorm();
+    constraints.workspace.push_back({h.normal / norm, h.offset_m / norm});
+  }
   constraints.max_linear_speed_mps = spec->max_linear_speed_mps;
   constraints.max_angular_speed_radps = spec->max_angular_speed_radps;
   return constraints;

@@ -3,6 +3,7 @@
 #include <array>
 #include <string_view>
 
+#include "vsplan/api/request_codec.h"
 #include "wire_objects.h"
 
 namespace vsplan::api::internal {
@@ -18,8 +19,10 @@ std::optional<ObstacleSpec> ReadObstacle(const Field& field) {
   const ObjectReader object(field, {"center_m", "safe_distance_m"});
   if (!object.present()) return std::nullopt;
   ObstacleSpec obstacle;
-  obstacle.center_m = ReadVector3(object.Required("center_m")).value_or(Eigen::Vector3d::Zero());
-  obstacle.safe_distance_m = ReadNumber(object.Required("safe_distance_m"), NumberRange::Positive()).value_or(0.0);
+  obstacle.center_m =
+      ReadBoundedVector3(object.Required("center_m"), MetricCoordinate()).value_or(Eigen::Vector3d::Zero());
+  obstacle.safe_distance_m =
+      ReadNumber(object.Required("safe_distance_m"), MetricLength(/*positive=*/true)).value_or(0.0);
   return checkpoint.Checked(obstacle);
 }
 
@@ -80,9 +83,9 @@ std::optional<PlanConstraintsSpec> ReadPlanConstraints(const Field& field) {
   if (!object.present()) return std::nullopt;
   PlanConstraintsSpec constraints;
   constraints.image_margin_px = ReadNumber(object.Optional("image_margin_px"), NumberRange::NonNegative());
-  constraints.min_depth_m = ReadNumber(object.Optional("min_depth_m"), NumberRange::NonNegative());
-  constraints.obstacles = ReadArrayOf(object.Optional("obstacles"), ReadObstacle);
-  constraints.workspace = ReadArrayOf(object.Optional("workspace"), ReadHalfSpace);
+  constraints.min_depth_m = ReadNumber(object.Optional("min_depth_m"), MetricLength(/*positive=*/false));
+  constraints.obstacles = ReadArrayOf(object.Optional("obstacles"), ReadObstacle, kMaxObstacles);
+  constraints.workspace = ReadArrayOf(object.Optional("workspace"), ReadHalfSpace, kMaxWorkspaceHalfSpaces);
   constraints.max_linear_speed_mps = ReadNumber(object.Optional("max_linear_speed_mps"), NumberRange::Positive());
   constraints.max_angular_speed_radps = ReadNumber(object.Optional("max_angular_speed_radps"), NumberRange::Positive());
   return checkpoint.Checked(constraints);
@@ -110,7 +113,8 @@ std::optional<PlannerSpec> ReadPlanner(const Field& field) {
   planner.translation_degree = ReadSmallInt(object.Optional("translation_degree"), 1, kMaxPolynomialDegree);
   planner.objective = ReadEnum<PlannerObjective>(object.Optional("objective"), kPlannerObjectiveNames);
   planner.time_limit_ms = ReadNumber(object.Optional("time_limit_ms"), NumberRange::Positive());
-  planner.sample_period_s = ReadNumber(object.Optional("sample_period_s"), NumberRange::Positive());
+  planner.sample_period_s =
+      ReadNumber(object.Optional("sample_period_s"), NumberRange{kMinSamplePeriodS, kMaxSamplePeriodS, false});
   planner.horizon_steps = ReadSmallInt(object.Optional("horizon_steps"), 1, kMaxHorizonSteps);
   return checkpoint.Checked(planner);
 }

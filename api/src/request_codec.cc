@@ -35,18 +35,14 @@ std::optional<PlanRequest> ReadPlanRequest(const Field& body) {
   PlanRequest request;
   EstimationProblem& problem = request.problem;
   problem.camera = ReadCamera(object.Required("camera")).value_or(CameraIntrinsics{});
-  const Field correspondences_field = object.Required("correspondences");
-  const auto correspondences = ReadArrayOf(correspondences_field, ReadCorrespondence);
-  if (correspondences && correspondences->size() > kMaxCorrespondences) {
-    correspondences_field.Report(error_codes::kOutOfRange, "must have at most " + std::to_string(kMaxCorrespondences) +
-                                                               " correspondences, got " +
-                                                               std::to_string(correspondences->size()));
-  }
+  const auto correspondences = ReadArrayOf(object.Required("correspondences"), ReadCorrespondence, kMaxCorrespondences);
   for (const Correspondence& correspondence : correspondences.value_or(std::vector<Correspondence>{})) {
     problem.pixels_initial.push_back(correspondence.pixel_initial);
     problem.pixels_desired.push_back(correspondence.pixel_desired);
   }
-  problem.target_model_desired_m = ReadArrayOf(object.Optional("target_model"), ReadVector3);
+  problem.target_model_desired_m = ReadArrayOf(
+      object.Optional("target_model"), [](const Field& point) { return ReadBoundedVector3(point, MetricCoordinate()); },
+      kMaxCorrespondences);
   problem.camera_distance_m = ReadScale(object.Optional("scale"));
   request.constraints = ReadPlanConstraints(object.Optional("constraints"));
   request.planner = ReadPlanner(object.Optional("planner"));
@@ -59,7 +55,7 @@ std::optional<double> ReadScale(const Field& field) {
   const ViolationCheckpoint checkpoint(field);
   const ObjectReader object(field, {"distance_m"});
   if (!object.present()) return std::nullopt;
-  const std::optional<double> distance_m = ReadNumber(object.Required("distance_m"), NumberRange::Positive());
+  const std::optional<double> distance_m = ReadNumber(object.Required("distance_m"), MetricLength(/*positive=*/true));
   if (!distance_m) return std::nullopt;
   return checkpoint.Checked(*distance_m);
 }

@@ -16,7 +16,7 @@ namespace vsplan::api::internal {
 std::optional<CameraIntrinsics> ReadCamera(const Field& field);
 Json WriteCamera(const CameraIntrinsics& camera);
 
-// request_codec.cc. {"distance_m": d}, d > 0 metres.
+// request_codec.cc. {"distance_m": d}, 0 < d <= kMaxMetricLengthM metres.
 std::optional<double> ReadScale(const Field& field);
 Json WriteScale(double distance_m);
 

@@ -30,11 +30,20 @@
 
 namespace vsplan::api {
 
+// The sizes a request may have: beyond them it is refused (out_of_range at
+// the array) before its elements are read. A plan's cost grows with the
+// correspondences: about 17 kB of plan each, and one maxmin iteration of
+// ~0.1-0.2 s at 128, the granularity of its time limit; no visual-servoing
+// target needs more (a 9x6 checkerboard has 54 corners). Obstacles and
+// half-spaces add one constraint each.
+inline constexpr std::size_t kMaxCorrespondences = 128;
+inline constexpr std::size_t kMaxObstacles = 64;
+inline constexpr std::size_t kMaxWorkspaceHalfSpaces = 64;
+
 // Parses and decodes a request body; invalid_json when `text` is not JSON.
-// More correspondences than this are refused (out_of_range on
-// /correspondences): the planner's cost grows with them and no target needs
-// as many.
-inline constexpr std::size_t kMaxCorrespondences = 10000;
+// Metric values (scale.distance_m, target_model coordinates, obstacle
+// centres and safe distances, min_depth_m) are bounded by
+// kMaxMetricLengthM (planning_scene.h), out_of_range beyond.
 
 ApiResult<PlanRequest> ParsePlanRequest(std::string_view text);
 
