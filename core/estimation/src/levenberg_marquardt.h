@@ -6,8 +6,9 @@
 //   State Apply(const State&, const Step&)
 //   double StepNorm(const Step&), double StateNorm(const State&)
 // A step is accepted only when it lowers the cost, so the result is never
-// worse than the start.
+// worse than the start; past `deadline` no further step is taken.
 
+#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -19,8 +20,11 @@ struct LmReport {
   double final_cost = 0.0;
 };
 
+using Deadline = std::optional<std::chrono::steady_clock::time_point>;
+
 template <class Problem, class State>
-LmReport MinimizeLevenbergMarquardt(const Problem& problem, State* state, int max_iterations) {
+LmReport MinimizeLevenbergMarquardt(const Problem& problem, State* state, int max_iterations,
+                                    const Deadline& deadline = std::nullopt) {
   constexpr double kInitialDamping = 1e-4;
   // A relative decrease of 1e-9 is far below any pixel noise: further
   // iterations only polish digits (and weak geometry has long flat valleys).
@@ -32,6 +36,7 @@ LmReport MinimizeLevenbergMarquardt(const Problem& problem, State* state, int ma
   double damping = kInitialDamping;
   double growth = 2.0;
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
+    if (deadline && std::chrono::steady_clock::now() >= *deadline) break;
     report.iterations = iteration + 1;
     const auto step = problem.SolveStep(*state, damping);
     if (!step) {

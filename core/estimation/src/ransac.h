@@ -3,6 +3,7 @@
 // Torr & Zisserman 2000). The same seed and data give the same model.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -40,10 +41,12 @@ inline int RansacIterationsNeeded(double inlier_ratio, int sample_size, double c
 // `solve(indices)` returns candidate models (a minimal solver may give several)
 // from sample_size or more correspondences (least squares beyond the minimum);
 // `residual(model, i)` the residual of correspondence i. When num_points ==
-// sample_size the one sample is all points.
+// sample_size the one sample is all points. No sample is drawn after the
+// first once `deadline` has passed.
 template <class Model, class Solve, class Residual>
-std::optional<RansacResult<Model>> Ransac(int num_points, int sample_size, const Solve& solve, const Residual& residual,
-                                          const RansacOptions& options) {
+std::optional<RansacResult<Model>> Ransac(
+    int num_points, int sample_size, const Solve& solve, const Residual& residual, const RansacOptions& options,
+    const std::optional<std::chrono::steady_clock::time_point>& deadline = std::nullopt) {
   if (num_points < sample_size) return std::nullopt;
   std::mt19937_64 rng(options.seed);
   std::vector<int> indices(num_points);
@@ -72,8 +75,9 @@ std::optional<RansacResult<Model>> Ransac(int num_points, int sample_size, const
     needed = std::max(1, RansacIterationsNeeded(ratio, sample_size, options.confidence));
     return true;
   };
+  const auto out_of_time = [&] { return deadline && std::chrono::steady_clock::now() >= *deadline; };
   int iteration = 0;
-  for (; iteration < std::min(needed, options.max_iterations); ++iteration) {
+  for (; iteration < std::min(needed, options.max_iterations) && !(iteration > 0 && out_of_time()); ++iteration) {
     // Partial Fisher–Yates shuffle: the first sample_size entries are the sample.
     for (int k = 0; k < sample_size; ++k) {
       std::uniform_int_distribution<int> pick(k, num_points - 1);

@@ -48,7 +48,7 @@ Result<RelativePoseEstimate> EstimateFromTargetModel(const UnifiedCamera& camera
     return PnpReprojectionErrorPx(camera, pose, model[liftable[k]], problem.pixels_initial[liftable[k]]);
   };
   const auto ransac = Ransac<RelativePose>(static_cast<int>(liftable.size()), 3, solve, residual,
-                                           ToRansacOptions(options, options.ransac_threshold_px));
+                                           ToRansacOptions(options, options.ransac_threshold_px), options.deadline);
   std::vector<int> inlier_indices;
   if (ransac) {
     for (size_t k = 0; k < liftable.size(); ++k) {
@@ -78,7 +78,7 @@ Result<RelativePoseEstimate> EstimateFromTargetModel(const UnifiedCamera& camera
   if (options.refine) {
     estimate.refinement_iterations =
         RefinePoseToModel(camera, problem.pixels_initial, model, inlier_indices, options.refinement_max_iterations,
-                          &pose.R_initial_desired, &pose.t_initial_desired)
+                          &pose.R_initial_desired, &pose.t_initial_desired, options.deadline)
             .iterations;
   }
   estimate.R_initial_desired = pose.R_initial_desired;

@@ -76,7 +76,7 @@ std::optional<ModelFit> FitModel(EstimationMethod method, int sample_size, const
   RansacOptions ransac_options = ToRansacOptions(options, threshold);
   ransac_options.max_iterations = std::min(
       ransac_options.max_iterations, RansacIterationsNeeded(kMinInlierShare, sample_size, options.ransac_confidence));
-  const auto ransac = Ransac<Eigen::Matrix3d>(n, sample_size, fit, residual, ransac_options);
+  const auto ransac = Ransac<Eigen::Matrix3d>(n, sample_size, fit, residual, ransac_options, options.deadline);
   if (!ransac) return std::nullopt;
   const auto evaluate = [&](const Eigen::Matrix3d& matrix) {
     ModelFit candidate;
@@ -126,7 +126,9 @@ std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, cons
   constexpr double kWeakInlierShare = 0.9;
   const int n = static_cast<int>(pairs.size());
   const double rms = eight_point ? std::sqrt(eight_point->msac / n) : HUGE_VAL;
-  if (eight_point && eight_point->num_inliers >= kWeakInlierShare * n && rms < options.ransac_threshold_px) {
+  const bool out_of_time = options.deadline && std::chrono::steady_clock::now() >= *options.deadline;
+  if (out_of_time ||
+      (eight_point && eight_point->num_inliers >= kWeakInlierShare * n && rms < options.ransac_threshold_px)) {
     return eight_point;
   }
   return FitModel(EstimationMethod::kEssential, kMinCorrespondencesEssential, pairs, fit, residual, options,
@@ -374,7 +376,8 @@ int RefineAndReclassify(const UnifiedCamera& camera, const EstimationProblem& pr
   for (int round = 0; round < kMaxRounds; ++round) {
     const TwoViewObservations observations{&camera, &problem.pixels_initial, &problem.pixels_desired,
                                            InlierIndices(*inliers)};
-    iterations += RefineTwoView(observations, model, options.refinement_max_iterations, state).iterations;
+    iterations +=
+        RefineTwoView(observations, model, options.refinement_max_iterations, state, options.deadline).iterations;
     const RelativePose refined{state->R_initial_desired, state->t_initial_desired};
     for (size_t i = 0; i < pairs.size() && has_depth; ++i) {
       if (!(*inliers)[i]) state->points_initial[i] = TriangulateMidpoint(refined, pairs[i]).point_initial;

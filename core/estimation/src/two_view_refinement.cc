@@ -301,18 +301,18 @@ bool TwoViewResidualJacobian(const UnifiedCamera& camera, const Eigen::Matrix3d&
 }
 
 RefinementSummary RefineTwoView(const TwoViewObservations& observations, TranslationModel translation_model,
-                                int max_iterations, TwoViewState* state) {
+                                int max_iterations, TwoViewState* state, const internal::Deadline& deadline) {
   const TwoViewProblem problem(observations, translation_model);
-  return Summarize(internal::MinimizeLevenbergMarquardt(problem, state, max_iterations));
+  return Summarize(internal::MinimizeLevenbergMarquardt(problem, state, max_iterations, deadline));
 }
 
 RefinementSummary RefinePoseToModel(const UnifiedCamera& camera, const std::vector<Eigen::Vector2d>& pixels_initial,
                                     const std::vector<Eigen::Vector3d>& model_desired, const std::vector<int>& indices,
                                     int max_iterations, Eigen::Matrix3d* R_initial_desired,
-                                    Eigen::Vector3d* t_initial_desired) {
+                                    Eigen::Vector3d* t_initial_desired, const internal::Deadline& deadline) {
   const PoseToModelProblem problem(camera, pixels_initial, model_desired, indices);
   PoseState state{*R_initial_desired, *t_initial_desired};
-  const internal::LmReport report = internal::MinimizeLevenbergMarquardt(problem, &state, max_iterations);
+  const internal::LmReport report = internal::MinimizeLevenbergMarquardt(problem, &state, max_iterations, deadline);
   *R_initial_desired = state.R;
   *t_initial_desired = state.t;
   return Summarize(report);

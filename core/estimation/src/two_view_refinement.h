@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "levenberg_marquardt.h"
 #include "vsplan/core/geometry/camera.h"
 
 namespace vsplan {
@@ -66,14 +67,17 @@ bool TwoViewResidualJacobian(const UnifiedCamera& camera, const Eigen::Matrix3d&
                              const Eigen::Vector3d& t_initial_desired, const Eigen::Vector3d& point_initial,
                              Eigen::Matrix<double, 4, 9>* jacobian);
 
+// Both refinements take no step past `deadline` (levenberg_marquardt.h).
 RefinementSummary RefineTwoView(const TwoViewObservations& observations, TranslationModel translation_model,
-                                int max_iterations, TwoViewState* state);
+                                int max_iterations, TwoViewState* state,
+                                const internal::Deadline& deadline = std::nullopt);
 
 // Pose-only refinement against a known model: minimize the initial-view pixel
 // error of p_initial = R m + t over (R, t) for model points m (desired frame).
 RefinementSummary RefinePoseToModel(const UnifiedCamera& camera, const std::vector<Eigen::Vector2d>& pixels_initial,
                                     const std::vector<Eigen::Vector3d>& model_desired, const std::vector<int>& indices,
                                     int max_iterations, Eigen::Matrix3d* R_initial_desired,
-                                    Eigen::Vector3d* t_initial_desired);
+                                    Eigen::Vector3d* t_initial_desired,
+                                    const internal::Deadline& deadline = std::nullopt);
 
 }  // namespace vsplan

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <string>
 #include <vector>
 
 #include "vsplan/core/planners/plan_camera_motion.h"
@@ -9,6 +11,10 @@
 namespace vsplan {
 
 namespace {
+
+// Longer budgets are treated as unbounded (a deadline this far ahead is
+// never reached, and no time_point arithmetic overflows).
+constexpr double kMaxTimeLimitMs = 1e12;
 
 double Median(std::vector<double> values) {
   if (values.empty()) return 1.0;
@@ -51,16 +57,35 @@ PlanningScene MakePlanningScene(const EstimationProblem& problem, const Relative
 
 Result<PlanningRun> EstimateAndPlan(const EstimationProblem& problem, const PlanConstraints& constraints,
                                     const PlannerOptions& options, const EstimationOptions& estimation_options) {
-  const auto start = std::chrono::steady_clock::now();
-  Result<RelativePoseEstimate> estimate = EstimateRelativePose(problem, estimation_options);
-  if (!estimate) return estimate.error();
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  // time_limit_ms is the budget of the whole call: estimation stops at the
+  // deadline (pose_estimation.h) and the planner gets what is left.
+  const Clock::time_point deadline =
+      start + std::chrono::duration_cast<Clock::duration>(
+                  std::chrono::duration<double, std::milli>(std::min(options.time_limit_ms, kMaxTimeLimitMs)));
+  EstimationOptions bounded = estimation_options;
+  if (!bounded.deadline || *bounded.deadline > deadline) bounded.deadline = deadline;
+  Result<RelativePoseEstimate> estimate = EstimateRelativePose(problem, bounded);
+  const double estimation_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  if (!estimate) {
+    Error error = estimate.error();
+    if (Clock::now() >= deadline && error.field.empty())
+      error.message += " (estimation stopped at the time limit of " + std::to_string(options.time_limit_ms) + " ms)";
+    return error;
+  }
   PlanningRun run;
-  run.estimation_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  run.estimation_ms = estimation_ms;
   run.estimate = std::move(estimate).value();
   run.scene = MakePlanningScene(problem, run.estimate);
   run.constraints = constraints;
   run.options = options;
-  Result<Plan> plan = PlanCameraMotion(run.scene, constraints, options);
+  PlannerOptions planning = options;
+  // A planner given (almost) nothing stops at its first check: time_limit.
+  constexpr double kLeastPlanningMs = 1e-3;
+  if (std::isfinite(options.time_limit_ms) && options.time_limit_ms > 0.0)
+    planning.time_limit_ms = std::max(options.time_limit_ms - estimation_ms, kLeastPlanningMs);
+  Result<Plan> plan = PlanCameraMotion(run.scene, constraints, planning);
   if (!plan) return plan.error();
   run.plan = std::move(plan).value();
   return run;

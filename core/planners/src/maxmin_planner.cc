@@ -105,6 +105,7 @@ class EpigraphNlp : public Ipopt::TNLP {
   const Eigen::VectorXd& solution() const { return y_; }
   const WarmStart& final_point() const { return final_; }
   void set_warm_start(const WarmStart* warm) { warm_ = warm; }
+  void set_deadline(Clock::time_point deadline) { deadline_ = deadline; }
   double epigraph() const { return s_; }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
@@ -196,6 +197,22 @@ class EpigraphNlp : public Ipopt::TNLP {
       values[e++] = -1.0;
     }
     return true;
+  }
+
+  // Ipopt 3.11 stops only on CPU time (max_cpu_time), which a worker that
+  // shares its core overruns in wall-clock time: the solve also stops before
+  // an iteration that, as long as the last one, would end past the planning
+  // deadline (User_Requested_Stop, its iterate kept like
+  // Maximum_CpuTime_Exceeded's). An iteration costs up to ~0.2 s at the
+  // largest requests, so waiting for the deadline itself would overrun it by
+  // that much.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    const Clock::time_point now = Clock::now();
+    const Clock::duration last_iteration = now - last_callback_;
+    last_callback_ = now;
+    return now + last_iteration < deadline_;
   }
 
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* z_lower,
@@ -309,6 +326,8 @@ class EpigraphNlp : public Ipopt::TNLP {
   const std::vector<SamplePair>& pairs_;
   Eigen::VectorXd y_;
   const WarmStart* warm_ = nullptr;
+  Clock::time_point deadline_ = Clock::time_point::max();
+  Clock::time_point last_callback_ = Clock::now();  // Ipopt's setup counts as the first iteration
   WarmStart final_;
   double s_start_;
   double s_cap_;
@@ -362,8 +381,8 @@ std::string IpoptStatusName(Ipopt::ApplicationReturnStatus status) {
 bool IsUsable(Ipopt::ApplicationReturnStatus status) {
   return status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level ||
          status == Ipopt::Maximum_Iterations_Exceeded || status == Ipopt::Maximum_CpuTime_Exceeded ||
-         status == Ipopt::Search_Direction_Becomes_Too_Small || status == Ipopt::Feasible_Point_Found ||
-         status == Ipopt::Restoration_Failed;
+         status == Ipopt::User_Requested_Stop || status == Ipopt::Search_Direction_Becomes_Too_Small ||
+         status == Ipopt::Feasible_Point_Found || status == Ipopt::Restoration_Failed;
 }
 
 struct SolveOutcome {
@@ -414,11 +433,13 @@ class MaxMinSearch {
       auto* nlp = new EpigraphNlp(problem_, samples_, pairs_, y, StartingSlack(y), s_cap);
       Ipopt::SmartPtr<Ipopt::TNLP> keep(nlp);  // the application shares ownership
       if (round > 0) nlp->set_warm_start(&warm);
+      nlp->set_deadline(start_ + std::chrono::microseconds(static_cast<long long>(options_.time_limit_ms * 1e3)));
       const SolveOutcome outcome = SolveEpigraph(nlp, remaining_s, round > 0);
       plan->solver.iterations += outcome.iterations;
       plan->solver.solves += 1;
       plan->solver.status = IpoptStatusName(outcome.status);
-      if (outcome.status == Ipopt::Maximum_CpuTime_Exceeded) timed_out_ = true;
+      if (outcome.status == Ipopt::Maximum_CpuTime_Exceeded || outcome.status == Ipopt::User_Requested_Stop)
+        timed_out_ = true;
       if (!IsUsable(outcome.status)) {
         failed_ = true;
         break;

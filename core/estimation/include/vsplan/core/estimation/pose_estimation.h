@@ -19,6 +19,7 @@
 // Thread-safety: a pure function; safe to call concurrently.
 
 #include <Eigen/Core>
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -49,6 +50,11 @@ struct EstimationOptions {
   double expected_noise_px = 1.0;       // sigma of the pixel noise assumed by GRIC model selection
   bool refine = true;                   // joint reprojection-error refinement
   int refinement_max_iterations = 100;  // per Levenberg–Marquardt run
+  // When given, RANSAC draws no more samples (after its first) and the
+  // refinement takes no more steps past this time: the estimate is then the
+  // best found so far, and an estimate that found no usable model fails as
+  // it would with fewer draws. EstimateAndPlan sets it from time_limit_ms.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 
 enum class EstimationMethod { kEssential, kHomography, kPureRotation, kPnp };
