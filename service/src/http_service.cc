@@ -309,7 +309,10 @@ void HttpService::PostPlan(const httplib::Request& request, httplib::Response& r
 void HttpService::PlanWithWorker(const std::string& body, httplib::Response& response) {
   const Clock::time_point deadline =
       context.start + std::chrono::microseconds(static_cast<long long>(options_.request_timeout_ms * 1000.0));
-  const double budget_ms = std::chrono::duration<double, std::milli>(deadline - Clock::now()).count();
+  // The worker plans within the smaller of what is left of the request's
+  // time and --max-plan-time-ms (planning_worker.h).
+  const double budget_ms =
+      std::min(std::chrono::duration<double, std::milli>(deadline - Clock::now()).count(), options_.max_plan_time_ms);
   std::string answer;
   const std::string frame = std::to_string(budget_ms) + "\n" + body;
   switch (pool_.Call(frame, deadline, &answer)) {

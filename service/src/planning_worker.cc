@@ -30,6 +30,11 @@ std::string Failure(int status, std::string_view code, const std::string& messag
          "\n";
 }
 
+std::string OutOfMemory() {
+  return Failure(507, "out_of_memory",
+                 "planning this request needs more memory than a worker may use (--worker-memory-bytes)");
+}
+
 void MaybeInjectCrash(PlannerMethod method) {
   const char* crash_on = std::getenv("VSPLAN_WORKER_CRASH_ON_METHOD");
   if (crash_on != nullptr && PlannerMethodName(method) == crash_on) std::abort();
@@ -56,6 +61,8 @@ std::string Answer(const std::string& request_frame) {
     return Failure(api::HttpStatusOf(error), ErrorCodeName(error.code), error.message, error.field);
   }
   const Plan& plan = run.value().plan;
+  // Ipopt reports a failed allocation (MUMPS under RLIMIT_AS) as its status.
+  if (plan.status == PlanStatus::kSolverFailed && plan.solver.status == "insufficient_memory") return OutOfMemory();
   json encoded = api::EncodePlan(run.value());
   json header = {{"ok", true},
                  {"status", PlanStatusName(plan.status)},
@@ -74,8 +81,7 @@ std::string AnswerPlanRequest(const std::string& request_frame) {
   try {
     return Answer(request_frame);
   } catch (const std::bad_alloc&) {
-    return Failure(507, "out_of_memory",
-                   "planning this request needs more memory than a worker may use (--worker-memory-bytes)");
+    return OutOfMemory();
   } catch (const std::exception& error) {
     return Failure(500, "internal_error", std::string("the planning worker failed: ") + error.what());
   }

@@ -90,6 +90,8 @@ std::vector<Flag> Flags() {
                   1 << 20, 1LL << 40),
       DecimalFlag("request-timeout-ms", "time to answer a plan request (503 deadline_exceeded)", &O::request_timeout_ms,
                   1, 3600000),
+      DecimalFlag("max-plan-time-ms", "largest planner.time_limit_ms a request may use (smaller ones are kept)",
+                  &O::max_plan_time_ms, 1, 3600000),
       IntegerFlag("max-queued-plans", "plan requests waiting for a busy worker (503 overloaded beyond)",
                   &O::max_queued_plans, 0, 100000),
       IntegerFlag("worker-memory-bytes", "address space of each planning worker (RLIMIT_AS; 507 beyond)",

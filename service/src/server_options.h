@@ -20,8 +20,11 @@ struct ServerOptions {
   std::size_t plan_store_size = 1000;
   std::size_t plan_store_bytes = 256u << 20;
   double request_timeout_ms = 10000.0;
+  // The most time_limit_ms a request may give its plan: with the workers all
+  // busy, a request waits at most about this long per plan ahead of it.
+  double max_plan_time_ms = 2000.0;
   int max_queued_plans = 32;  // plan requests waiting for a worker before 503 overloaded
-  std::size_t worker_memory_bytes = 2ull << 30;
+  std::size_t worker_memory_bytes = 1ull << 30;
   // Connections (http_front.h).
   int max_connections = 1024;
   double header_timeout_ms = 10000.0;

@@ -372,6 +372,8 @@ std::string IpoptStatusName(Ipopt::ApplicationReturnStatus status) {
       return "invalid_option";
     case Ipopt::Invalid_Number_Detected:
       return "invalid_number_detected";
+    case Ipopt::Insufficient_Memory:
+      return "insufficient_memory";
     default:
       return "ipopt_error_" + std::to_string(static_cast<int>(status));
   }
