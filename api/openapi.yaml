@@ -55,34 +55,93 @@ info:
 
     ## Routes outside the paths below
 
-    * A request that is not valid HTTP/1.1 (e.g. a malformed request line):
-      **400** `bad_request` (`#/components/responses/BadRequest`).
+    Answers any route can give, listed under
+    `x-vsplan-unmatched-route-responses`; each closes the connection except
+    404 and 405.
+
+    * A request that is not valid HTTP/1.1: **400** `bad_request`
+      (`#/components/responses/BadRequest`). Framing is strict, as a
+      request framed two ways is how requests are smuggled: lines end with
+      CRLF, no whitespace before a field's colon, no obsolete line folding,
+      exactly one `Host` in HTTP/1.1, `Content-Length` digits only (every
+      copy equal), `Transfer-Encoding` only `chunked`, never with
+      `Content-Length` and never in HTTP/1.0, a target in origin form.
+    * A bearer token is configured (`VSPLAN_API_TOKEN` or `--api-token-file`)
+      and the request to any route but `/healthz` and `/readyz` lacks it:
+      **401** `unauthorized` with `WWW-Authenticate: Bearer realm="vsplan"`
+      (`#/components/responses/Unauthorized`).
     * A path that matches no route: **404** `not_found`
       (`#/components/responses/NotFound`).
-    * A known path with a method it does not have: **405**
-      `method_not_allowed` with an `Allow` header listing the path's methods
+    * A known path with a method it does not have, whatever the method
+      (`OPTIONS`, `TRACE`, `PROPFIND`, ...): **405** `method_not_allowed` with
+      an `Allow` header listing the path's methods
       (`#/components/responses/MethodNotAllowed`).
-    * A request target (path and query) longer than 8192 bytes: **414**
-      `uri_too_long` (`#/components/responses/UriTooLong`).
-
-    These four are listed under `x-vsplan-unmatched-route-responses`.
+    * The request head not received within `--header-timeout-ms` (default
+      10000) of its first byte, or its body within `--body-timeout-ms`
+      (default 30000) of the end of its head: **408** `request_timeout`
+      (`#/components/responses/RequestTimeout`).
+    * A `POST`, `PUT` or `PATCH` with neither `Content-Length` nor
+      `Transfer-Encoding: chunked`: **411** `length_required`
+      (`#/components/responses/LengthRequired`).
+    * A request line longer than 8192 bytes: **414** `uri_too_long`
+      (`#/components/responses/UriTooLong`).
+    * A per-client rate limit is configured (`--rate-limit-rps`) and the
+      client's address is over it: **429** `rate_limited` with `Retry-After`
+      seconds (`#/components/responses/RateLimited`); `/healthz` and
+      `/readyz` are never limited.
+    * A request head larger than `--max-header-bytes` (default 32768) or with
+      more than `--max-header-fields` (default 100) fields: **431**
+      `header_fields_too_large` (`#/components/responses/HeaderFieldsTooLarge`).
+    * `--max-connections` (default 1024) connections are open and none is
+      waiting for a request: **503** `overloaded` with `Retry-After`, at
+      once (`#/components/responses/Overloaded`).
 
     ## Limits and service behaviour
 
+    Every limit is enforced as the bytes that break it arrive, before the
+    rest is read.
+
     * Request bodies above `--max-body-bytes` (default 1 MiB = 1048576 bytes)
-      get 413 `payload_too_large`; a request body whose `Content-Type` is not
-      `application/json` (parameters such as `charset=utf-8` are allowed) gets
-      415 `unsupported_media_type`.
+      get 413 `payload_too_large`: for a `Content-Length` as soon as the head
+      is read (no `100 Continue` is sent first), for a chunked body at the
+      chunk that passes the limit. A request body whose `Content-Type` is not
+      `application/json` (parameters such as `charset=utf-8` are allowed)
+      gets 415 `unsupported_media_type`.
+    * A request has at most 128 correspondences, 64 obstacles and 64
+      workspace half-spaces, and its metric values are within 1e4 m (the
+      schemas' `maxItems`, `minimum` and `maximum`): 400 `out_of_range` at
+      the array or value otherwise.
+    * Connections: one keep-alive connection serves at most
+      `--max-requests-per-connection` (default 1000) requests, in order
+      (pipelining is supported); it is closed after `--keep-alive-timeout-ms`
+      (default 5000) without a request, or when a response has not been sent
+      within `--write-timeout-ms` (default 30000). A client that half-closes
+      its connection after a request still gets the answer. HTTP/1.0
+      connections close after each response.
     * Plans are computed in single-threaded planning worker processes
-      (`--workers`, default: the number of cores). A request that exceeds
+      (`--workers`, default: the number of cores). `planner.time_limit_ms`
+      is the budget of estimation and planning together, at most
+      `--max-plan-time-ms` (default 2000). A request that exceeds
       `--request-timeout-ms` (default 10000) gets 503 `deadline_exceeded`
-      and its worker is replaced; with no worker running, a plan request
-      gets 503 `not_ready` (and `GET /readyz` is 503); a worker process that
-      dies while planning a request gets that request a 500 `solver_crashed`
-      (the worker is restarted and the crash counted in the metrics).
+      and its worker is replaced; plan requests beyond the workers and
+      `--max-queued-plans` (default 32) waiting for them get 503
+      `overloaded` with `Retry-After` at once; with no worker running, a plan
+      request gets 503 `not_ready` (and `GET /readyz` is 503); a worker
+      process that dies while planning a request gets that request a 500
+      `solver_crashed` (the worker is restarted and the crash counted in the
+      metrics). Workers that die idle are replaced at once, and a request
+      whose worker died before it took the request is sent to another. A
+      worker's address space is limited to `--worker-memory-bytes` (default
+      1 GiB); a plan that needs more gets 507 `out_of_memory`.
     * Plans are stored in memory, at most `--plan-store-size` of them (default
-      1000), the least recently used dropped first: a `GET` of a dropped plan
-      is a 404 `plan_not_found`.
+      1000) and `--plan-store-bytes` of them (default 256 MiB), the least
+      recently used dropped first: a `GET` of a dropped plan is a 404
+      `plan_not_found`.
+    * `/healthz`, `/readyz` and `/metrics` are answered by threads reserved
+      for them, so no plan load or queue of requests delays them.
+    * On SIGTERM the server stops accepting connections, answers every
+      request it has received or is receiving (with `Connection: close`),
+      and exits 0, within `--drain-timeout-ms` (default 15000).
     * Planning is deterministic: the same request gives the same plan (only
       `id` and `timings_ms` differ).
 servers:
@@ -96,12 +155,24 @@ tags:
 x-vsplan-unmatched-route-responses:
   '400':
     $ref: '#/components/responses/BadRequest'
+  '401':
+    $ref: '#/components/responses/Unauthorized'
   '404':
     $ref: '#/components/responses/NotFound'
   '405':
     $ref: '#/components/responses/MethodNotAllowed'
+  '408':
+    $ref: '#/components/responses/RequestTimeout'
+  '411':
+    $ref: '#/components/responses/LengthRequired'
   '414':
     $ref: '#/components/responses/UriTooLong'
+  '429':
+    $ref: '#/components/responses/RateLimited'
+  '431':
+    $ref: '#/components/responses/HeaderFieldsTooLarge'
+  '503':
+    $ref: '#/components/responses/Overloaded'
 
 paths:
   /v1/plans:
@@ -195,7 +266,7 @@ paths:
                         field: /correspondences
                         message: '/correspondences: 0 correspondences given; at least 4 are needed (4 for a planar target or a known target model, 8 for a general scene)'
         '413':
-          description: The body is larger than `--max-body-bytes` (default 1 MiB).
+          description: The body is larger than `--max-body-bytes` (default 1 MiB), by its Content-Length or as its chunks arrive.
           content:
             application/problem+json:
               schema:
@@ -247,11 +318,27 @@ paths:
               schema:
                 $ref: '#/components/schemas/ServerErrorProblem'
         '503':
-          description: The request exceeded `--request-timeout-ms` (its worker was freed), or no planning worker is running.
+          description: |
+            The request exceeded `--request-timeout-ms` (its worker was freed),
+            no planning worker is running, or every worker is busy and
+            `--max-queued-plans` requests already wait (`overloaded`, with
+            `Retry-After`).
+          headers:
+            Retry-After:
+              description: Seconds after which to retry (with `overloaded`).
+              schema:
+                type: string
+                pattern: '^[0-9]+$'
           content:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/ServiceUnavailableProblem'
+        '507':
+          description: Planning this request needs more memory than a worker may use (`--worker-memory-bytes`); the worker lives on.
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/InsufficientStorageProblem'
 
   /v1/plans/{id}:
     parameters:
@@ -380,7 +467,18 @@ paths:
         | `vsplan_workers` | gauge | | planning worker processes alive |
         | `vsplan_idle_workers` | gauge | | of those, the ones waiting for a request |
         | `vsplan_worker_crashes_total` | counter | | planning workers that died on a request (answered 500 `solver_crashed`) |
-        | `vsplan_worker_restarts_total` | counter | | planning workers replaced (crashed, or killed at a deadline) |
+        | `vsplan_worker_restarts_total` | counter | | planning workers replaced (crashed, killed at a deadline, or found dead while idle) |
+        | `vsplan_worker_retries_total` | counter | | plan requests sent again to another worker because theirs died before taking them |
+        | `vsplan_plan_store_bytes` | gauge | | bytes of the plans stored now |
+        | `vsplan_plan_store_capacity_bytes` | gauge | | `--plan-store-bytes` |
+        | `vsplan_plans_pending` | gauge | | plan requests planning or waiting for a worker |
+        | `vsplan_http_connections` | gauge | | client connections open |
+        | `vsplan_http_connections_accepted_total` | counter | | client connections accepted |
+        | `vsplan_http_connections_refused_total` | counter | | connections refused (503) at `--max-connections` |
+        | `vsplan_http_connections_evicted_total` | counter | | idle connections closed to make room for a new one |
+
+        `method` is `other` for a method the server does not know, and
+        `none` for a request refused before its request line was read.
       responses:
         '200':
           description: The metrics.
@@ -432,11 +530,68 @@ components:
           schema:
             $ref: '#/components/schemas/BadRequestProblem'
     UriTooLong:
-      description: The request target is longer than 8192 bytes.
+      description: The request line is longer than 8192 bytes.
       content:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/UriTooLongProblem'
+    Unauthorized:
+      description: The route needs the server's bearer token and the request did not give it.
+      headers:
+        WWW-Authenticate:
+          description: '`Bearer realm="vsplan"`, with `error="invalid_token"` when a wrong token was given (RFC 6750).'
+          required: true
+          schema:
+            type: string
+            pattern: '^Bearer realm="vsplan"(, error="invalid_token")?$'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/UnauthorizedProblem'
+    RequestTimeout:
+      description: The request head or body did not arrive in time.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/RequestTimeoutProblem'
+    LengthRequired:
+      description: A request that needs a body gave neither Content-Length nor chunked transfer coding.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/LengthRequiredProblem'
+    RateLimited:
+      description: The client is over its request rate.
+      headers:
+        Retry-After:
+          description: Seconds after which a request is admitted again.
+          required: true
+          schema:
+            type: string
+            pattern: '^[0-9]+$'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/RateLimitedProblem'
+    HeaderFieldsTooLarge:
+      description: The request head is larger, or has more fields, than the server accepts.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/HeaderFieldsTooLargeProblem'
+    Overloaded:
+      description: The server has no room for another connection.
+      headers:
+        Retry-After:
+          description: Seconds after which to retry.
+          required: true
+          schema:
+            type: string
+            pattern: '^[0-9]+$'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/OverloadedProblem'
     NotFound:
       description: No route has this path.
       content:
@@ -646,6 +801,12 @@ components:
       items: {type: number}
       minItems: 3
       maxItems: 3
+    MetricPoint:
+      description: A point in metres, each coordinate within 1e4 m.
+      type: array
+      items: {type: number, minimum: -10000, maximum: 10000}
+      minItems: 3
+      maxItems: 3
     Vector4:
       type: array
       items: {type: number}
@@ -722,7 +883,7 @@ components:
       additionalProperties: false
       required: [distance_m]
       properties:
-        distance_m: {type: number, exclusiveMinimum: 0, description: 'Distance between the two camera centres, |t_initial_desired|, metres.'}
+        distance_m: {type: number, exclusiveMinimum: 0, maximum: 10000, description: 'Distance between the two camera centres, |t_initial_desired|, metres.'}
 
     Obstacle:
       description: A sphere the camera centre must stay out of, |t(w) - center_m| >= safe_distance_m (Shen–Chesi (26)–(28)).
@@ -730,8 +891,8 @@ components:
       additionalProperties: false
       required: [center_m, safe_distance_m]
       properties:
-        center_m: {$ref: '#/components/schemas/Vector3', description: 'Centre, initial camera frame, metres.'}
-        safe_distance_m: {type: number, exclusiveMinimum: 0, description: 'Smallest allowed distance of the camera centre, metres.'}
+        center_m: {$ref: '#/components/schemas/MetricPoint', description: 'Centre, initial camera frame, metres.'}
+        safe_distance_m: {type: number, exclusiveMinimum: 0, maximum: 10000, description: 'Smallest allowed distance of the camera centre, metres.'}
 
     HalfSpace:
       description: A half-space the camera centre must stay in, normal · t(w) >= offset_m (Chesi (31)).
@@ -740,7 +901,7 @@ components:
       required: [normal, offset_m]
       properties:
         normal: {$ref: '#/components/schemas/Vector3', description: 'Normal, initial camera frame, nonzero (any length; 400 invalid_value when zero).'}
-        offset_m: {type: number, description: 'Offset, metres times |normal|.'}
+        offset_m: {type: number, description: 'Offset, metres times |normal|; |offset_m| / |normal| at most 1e4 m (else 400 invalid_constraint).'}
 
     Constraints:
       description: What the path must respect for every w in [0, 1]; every member optional.
@@ -759,14 +920,17 @@ components:
         min_depth_m:
           type: number
           minimum: 0
+          maximum: 10000
           description: Every feature stays at least this far in front of the camera along its optical axis, metres (needs a metric scale, else 422 scale_required). Absent, depth > 0 only.
         obstacles:
           type: array
           items: {$ref: '#/components/schemas/Obstacle'}
+          maxItems: 64
           description: Needs a metric scale (else 422 scale_required) when not empty.
         workspace:
           type: array
           items: {$ref: '#/components/schemas/HalfSpace'}
+          maxItems: 64
           description: Needs a metric scale (else 422 scale_required) when not empty.
         max_linear_speed_mps: {type: number, exclusiveMinimum: 0, description: 'Robot speed limit of the camera centre (PBVS bounds), metres per second.'}
         max_angular_speed_radps: {type: number, exclusiveMinimum: 0, description: 'Robot angular speed limit (PBVS bounds), radians per second.'}
@@ -796,8 +960,8 @@ components:
           description: '`feasible` stops at the first path that keeps every margin; `max_margin` maximizes the smallest normalized slack.'
           enum: [feasible, max_margin]
           default: max_margin
-        time_limit_ms: {type: number, exclusiveMinimum: 0, default: 1000, description: 'Wall-clock budget of the planning call, milliseconds (422 time_limit when it runs out uncertified).'}
-        sample_period_s: {type: number, exclusiveMinimum: 0, default: 0.02, description: 'PBVS: the sample period Ts of Wang (20), seconds.'}
+        time_limit_ms: {type: number, exclusiveMinimum: 0, default: 1000, description: 'Wall-clock budget of estimation and planning together, milliseconds, at most the server''s `--max-plan-time-ms` (default 2000); 422 time_limit when it runs out uncertified. Maxmin stops before an Ipopt iteration that would end past it, so the answer comes within about 20 % of it from 500 ms up; below, one iteration at the largest requests (~0.1-0.2 s) is the granularity.'}
+        sample_period_s: {type: number, minimum: 0.0001, maximum: 60, default: 0.02, description: 'PBVS: the sample period Ts of Wang (20), seconds.'}
         horizon_steps: {type: integer, minimum: 1, maximum: 1000, default: 50, description: 'PBVS: the horizon N of Wang (24), steps.'}
 
     PlanRequest:
@@ -820,18 +984,20 @@ components:
           description: |
             At least 4 (a planar target, a pure rotation or a known target
             model; 8 for a general scene, else 422 too_few_correspondences
-            when 4–7 points fit neither a plane nor a rotation), at most 10000
-            (400 out_of_range at `/correspondences`: the planner's cost grows
-            with them and no target needs as many). Fewer than 4 is a 400
+            when 4–7 points fit neither a plane nor a rotation), at most 128
+            (400 out_of_range at `/correspondences`, before any is read: a
+            plan's time, size and memory grow with them, about 17 kB of plan
+            each, and no target needs as many). Fewer than 4 is a 400
             too_few_correspondences.
           type: array
           items: {$ref: '#/components/schemas/Correspondence'}
           minItems: 4
-          maxItems: 10000
+          maxItems: 128
         target_model:
           description: The target's points in the desired camera frame, metres, in correspondence order (PnP; fixes the metric scale).
           type: array
-          items: {$ref: '#/components/schemas/Vector3'}
+          items: {$ref: '#/components/schemas/MetricPoint'}
+          maxItems: 128
         scale: {$ref: '#/components/schemas/Scale'}
         constraints: {$ref: '#/components/schemas/Constraints'}
         planner: {$ref: '#/components/schemas/Planner'}
@@ -1224,10 +1390,16 @@ components:
         not certified, its status `infeasible`, `time_limit` or
         `solver_failed`. Routes: `not_found` (404), `plan_not_found` (404),
         `method_not_allowed` (405). Transport: `bad_request` (400, not
-        HTTP/1.1), `payload_too_large` (413), `uri_too_long` (414), `unsupported_media_type` (415).
-        Server: `solver_crashed` (500, a planning worker died),
-        `internal_error` (500, a bug), `deadline_exceeded` (503, the request
-        timeout ran out) and `not_ready` (503, no planning worker).
+        HTTP/1.1), `unauthorized` (401, the bearer token is missing or
+        wrong), `request_timeout` (408), `length_required` (411),
+        `payload_too_large` (413), `uri_too_long` (414),
+        `unsupported_media_type` (415), `rate_limited` (429),
+        `header_fields_too_large` (431). Server: `solver_crashed` (500, a
+        planning worker died), `internal_error` (500, a bug),
+        `deadline_exceeded` (503, the request timeout ran out), `not_ready`
+        (503, no planning worker), `overloaded` (503, no room for another
+        connection or plan request) and `out_of_memory` (507, the plan needs
+        more memory than a worker may use).
       enum: [invalid_json, unknown_field, missing_field, wrong_type, out_of_range, non_finite, invalid_value,
              invalid_camera, too_few_correspondences, non_finite_pixel, pixel_out_of_image, pixel_not_back_projectable,
              duplicate_correspondence, target_model_size_mismatch, invalid_target_model, invalid_scale,
@@ -1235,7 +1407,8 @@ components:
              no_solution_in_front, too_few_inliers, degenerate_geometry, scale_required, method_unsupported,
              infeasible, time_limit, solver_failed,
              bad_request, uri_too_long, not_found, plan_not_found, method_not_allowed, payload_too_large, unsupported_media_type,
-             solver_crashed, internal_error, deadline_exceeded, not_ready]
+             unauthorized, request_timeout, length_required, rate_limited, header_fields_too_large,
+             solver_crashed, internal_error, deadline_exceeded, not_ready, overloaded, out_of_memory]
 
     RequestErrorCode:
       description: The codes of a 400 on `POST /v1/plans` (see ErrorCode).
@@ -1268,7 +1441,7 @@ components:
         message: {type: string, minLength: 1, description: 'Names the field, e.g. "/camera/fx must be > 0, got -3".'}
 
     RequestProblem:
-      description: The request is not valid; `errors` lists every violation, the first repeated in `code` and `field`.
+      description: The request is not valid; `errors` lists the violations (the first 64 found), the first repeated in `code` and `field`.
       type: object
       additionalProperties: false
       required: [type, title, status, detail, code, errors]
@@ -1283,6 +1456,7 @@ components:
           type: array
           items: {$ref: '#/components/schemas/FieldViolation'}
           minItems: 1
+          maxItems: 64
 
     ParameterProblem:
       type: object
@@ -1413,8 +1587,8 @@ components:
         status: {const: 503}
         detail: {$ref: '#/components/schemas/ProblemDetail'}
         code:
-          description: '`deadline_exceeded`: the request took longer than `--request-timeout-ms` (its worker was freed); `not_ready`: no planning worker is running (see `GET /readyz`).'
-          enum: [deadline_exceeded, not_ready]
+          description: '`deadline_exceeded`: the request took longer than `--request-timeout-ms` (its worker was freed); `not_ready`: no planning worker is running (see `GET /readyz`); `overloaded`: every worker is busy and `--max-queued-plans` requests already wait.'
+          enum: [deadline_exceeded, not_ready, overloaded]
 
     UriTooLongProblem:
       type: object
@@ -1426,6 +1600,90 @@ components:
         status: {const: 414}
         detail: {$ref: '#/components/schemas/ProblemDetail'}
         code: {const: uri_too_long}
+
+    UnauthorizedProblem:
+      description: 'The route needs the bearer token (`Authorization: Bearer <token>`).'
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 401}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: unauthorized}
+
+    RequestTimeoutProblem:
+      description: 'The request head (`--header-timeout-ms`) or body (`--body-timeout-ms`) did not arrive in time.'
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 408}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: request_timeout}
+
+    LengthRequiredProblem:
+      description: 'A POST, PUT or PATCH without Content-Length or chunked transfer coding.'
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 411}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: length_required}
+
+    RateLimitedProblem:
+      description: 'The client''s address is over `--rate-limit-rps`.'
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 429}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: rate_limited}
+
+    HeaderFieldsTooLargeProblem:
+      description: 'The head is larger than `--max-header-bytes` or has more than `--max-header-fields` fields.'
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 431}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: header_fields_too_large}
+
+    OverloadedProblem:
+      description: 'No room for another connection (`--max-connections` are open and none is idle).'
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 503}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: overloaded}
+
+    InsufficientStorageProblem:
+      description: 'The plan needs more memory than a worker may use (`--worker-memory-bytes`).'
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 507}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: out_of_memory}
 
     BadRequestProblem:
       description: The request is not valid HTTP/1.1 (e.g. a malformed request line).

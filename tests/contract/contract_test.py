@@ -18,8 +18,11 @@ per request), and exit status 0 on SIGTERM.
 Servers started, one after the other: default flags (every route, every
 public scenario end to end, every 4xx); --request-timeout-ms 1 (503
 deadline_exceeded); VSPLAN_WORKER_CRASH_ON_METHOD=sos (500 solver_crashed,
-then the server still plans); --workers 0 (503 not_ready); --max-body-bytes
-32 MiB --plan-store-size 1 (10^5 correspondences are a 400, eviction is a 404).
+then the server still plans); --workers 0 (503 not_ready); short header and
+body deadlines, 8 connections and no plan queue (408, 503 overloaded for a
+connection and for a plan); an API token and a rate limit (401, 429); a
+100 MB worker memory limit (507); --max-body-bytes 32 MiB --plan-store-size 1
+(10^5 correspondences are a 400, eviction is a 404).
 
 Usage:
   python3 tests/contract/contract_test.py --server build/service/vsplan-server \
@@ -65,14 +68,19 @@ PROBLEM_TYPE_PREFIX = "https://vsplan.dev/problems/"
 JSON_MEDIA_TYPES = ("application/json", "application/problem+json")
 HTTP_METHODS = ("get", "put", "post", "delete", "options", "head", "patch", "trace")
 # Pseudo path templates for the responses of x-vsplan-unmatched-route-responses.
-UNMATCHED = {"400": ("*", "(not HTTP/1.1)"), "404": ("*", "(unknown path)"), "405": ("*", "(method not allowed)"),
-             "414": ("*", "(request target too long)")}
+UNMATCHED = {"400": ("*", "(not HTTP/1.1)"), "401": ("*", "(no bearer token)"), "404": ("*", "(unknown path)"),
+             "405": ("*", "(method not allowed)"), "408": ("*", "(request too slow)"),
+             "411": ("*", "(length required)"), "414": ("*", "(request target too long)"),
+             "429": ("*", "(over the rate limit)"), "431": ("*", "(head too large)"),
+             "503": ("*", "(no room for a connection)")}
 DEFAULT_MAX_BODY_BYTES = 1 << 20
 REQUEST_TIMEOUT_S = 120.0
 STARTUP_TIMEOUT_S = 60.0
 STOP_TIMEOUT_S = 30.0
 READY_TIMEOUT_S = 30.0
-MAX_CORRESPONDENCES = 10000  # the spec's maxItems of PlanRequest.correspondences
+MAX_CORRESPONDENCES = 128  # the spec's maxItems of PlanRequest.correspondences
+API_TOKEN = "contract-test-token"
+SHORT_TIMEOUT_MS = 300  # --header-timeout-ms and --body-timeout-ms of the server with short deadlines
 
 
 class CheckFailed(Exception):
@@ -239,6 +247,35 @@ def send_raw(base, data, method="GET"):
         return Response(response.status, response.headers, body)
     finally:
         sock.close()
+
+
+class _OneFile:
+    """A socket stand-in whose makefile() is always the same buffered file,
+    which http.client's close() of a finished response leaves open, so that
+    several responses are read off one connection."""
+
+    def __init__(self, file):
+        self.file = file
+
+    def makefile(self, *arguments, **keywords):
+        return self
+
+    def close(self):
+        pass
+
+    def __getattr__(self, name):
+        return getattr(self.file, name)
+
+
+def read_responses(sock, count, method="GET"):
+    """`count` responses read in turn from one connection."""
+    shared = _OneFile(sock.makefile("rb"))
+    responses = []
+    for _ in range(count):
+        response = http.client.HTTPResponse(shared, method=method)
+        response.begin()
+        responses.append(Response(response.status, response.headers, response.read()))
+    return responses
 
 
 def request(base, method, path, body=None, content_type="application/json", headers=None):
@@ -555,6 +592,31 @@ def grid_correspondences(count, width, height):
     return result
 
 
+def big_request(cli, scenarios_dir, count):
+    """The dice scene with `count` seeded random points in the dice's box,
+    rendered by `vsplan synth`, planned at degrees 4: the largest, slowest
+    kind of request the server accepts."""
+    with open(os.path.join(scenarios_dir, "pinhole-dice-obstacle.json"), encoding="utf-8") as file:
+        scenario = json.load(file)
+    generator = random.Random(5)
+    points = scenario["points_initial_m"]
+    low = [min(p[k] for p in points) for k in range(3)]
+    high = [max(p[k] for p in points) for k in range(3)]
+    scenario["points_initial_m"] = [[generator.uniform(low[k], high[k]) for k in range(3)] for _ in range(count)]
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as file:
+        json.dump(scenario, file)
+        path = file.name
+    try:
+        status, out, err = run_cli(cli, "synth", path)
+    finally:
+        os.unlink(path)
+    require(status == 0, "vsplan synth of %d points exited %d: %s" % (count, status, err.decode()[:300]))
+    body = json.loads(out)
+    body["planner"].update(rotation_degree=4, translation_degree=4, time_limit_ms=1000)
+    require(len(body["correspondences"]) == count, "synth kept %d of %d points" % (len(body["correspondences"]), count))
+    return body
+
+
 def compact(body):
     return json.dumps(body, separators=(",", ":"))
 
@@ -778,6 +840,15 @@ class ContractSuite:
             ("POST random correspondences is 422 no_solution_in_front", self.no_solution),
             ("POST 6 non-planar correspondences is 422 too_few_correspondences", self.too_few_422),
             ("405 method_not_allowed with Allow on every known path", self.not_allowed),
+            ("OPTIONS, TRACE and PROPFIND are 405 with Allow on known paths, 404 elsewhere", self.other_methods),
+            ("three pipelined requests get three answers in order", self.pipelined),
+            ("a client that half-closes after its POST gets the 201", self.half_closed),
+            ("a chunked POST is 201", self.chunked),
+            ("a chunk past 1 MiB is 413 payload_too_large before its data", self.chunked_over_limit),
+            ("Expect: 100-continue gets 100 Continue, then the 201", self.expect_continue),
+            ("Expect: 100-continue with 100 MiB is 413 without 100 Continue", self.expect_continue_too_large),
+            ("a POST without a length is 411 length_required", self.length_required),
+            ("101 header fields, or a 40 kB head, is 431 header_fields_too_large", self.head_too_large),
             ("404 not_found on unknown paths", self.not_found),
             ("a malformed request line is 400 bad_request", self.malformed_http),
             ("a request target of 9000 bytes is 414 uri_too_long", self.long_uri),
@@ -1068,7 +1139,207 @@ class ContractSuite:
         require(sum(1 for line in text.splitlines() if line.startswith("vsplan_http_requests_total{")) > 3,
                 "vsplan_http_requests_total has too few series")
 
+    # -------------------------------------------------- connection handling
+    def raw_connection(self, server):
+        return socket.create_connection(server.base, timeout=REQUEST_TIMEOUT_S)
+
+    def other_methods(self, server):
+        for method, path, status in (("OPTIONS", "/v1/plans", 405), ("TRACE", "/healthz", 405),
+                                     ("PROPFIND", "/readyz", 405), ("PROPFIND", "/nope", 404)):
+            template = "(method not allowed)" if status == 405 else "(unknown path)"
+            response = server.request(method, path)
+            self.check(response, "*", template, status, "method_not_allowed" if status == 405 else "not_found")
+            if status == 405:
+                allowed = "POST" if path == "/v1/plans" else "GET"
+                require(response.header("Allow") == allowed, "%s %s: Allow %r" % (method, path, response.header("Allow")))
+
+    def pipelined(self, server):
+        head = "GET %s HTTP/1.1\r\nHost: vsplan\r\n\r\n"
+        data = (head % "/healthz" + head % "/readyz" + head % "/healthz").encode()
+        sock = self.raw_connection(server)
+        try:
+            sock.sendall(data)
+            server.requests_sent += 3
+            answers = read_responses(sock, 3)
+        finally:
+            sock.close()
+        for answer, template in zip(answers, ("/healthz", "/readyz", "/healthz")):
+            self.check(answer, "GET", template, 200)
+
+    def half_closed(self, server):
+        body = compact(self.dice()).encode()
+        sock = self.raw_connection(server)
+        try:
+            sock.sendall(b"POST /v1/plans HTTP/1.1\r\nHost: vsplan\r\nContent-Type: application/json\r\n"
+                         b"Content-Length: %d\r\n\r\n%s" % (len(body), body))
+            sock.shutdown(socket.SHUT_WR)
+            server.requests_sent += 1
+            answer = read_responses(sock, 1, "POST")[0]
+        finally:
+            sock.close()
+        self.check(answer, "POST", "/v1/plans", 201)
+
+    def chunked(self, server):
+        body = compact(self.dice()).encode()
+        thirds = [body[:len(body) // 3], body[len(body) // 3:2 * len(body) // 3], body[2 * len(body) // 3:]]
+        chunks = b"".join(b"%x;part=%d\r\n%s\r\n" % (len(part), i, part) for i, part in enumerate(thirds))
+        response = server.raw(b"POST /v1/plans HTTP/1.1\r\nHost: vsplan\r\nContent-Type: application/json\r\n"
+                              b"Transfer-Encoding: chunked\r\nConnection: close\r\n\r\n" + chunks + b"0\r\n\r\n")
+        self.check(response, "POST", "/v1/plans", 201)
+
+    def chunked_over_limit(self, server):
+        response = server.raw(b"POST /v1/plans HTTP/1.1\r\nHost: vsplan\r\nContent-Type: application/json\r\n"
+                              b"Transfer-Encoding: chunked\r\n\r\n%x\r\n" % (DEFAULT_MAX_BODY_BYTES + 1))
+        self.check(response, "POST", "/v1/plans", 413, "payload_too_large")
+
+    def expect_continue(self, server):
+        body = compact(self.dice()).encode()
+        sock = self.raw_connection(server)
+        try:
+            sock.sendall(b"POST /v1/plans HTTP/1.1\r\nHost: vsplan\r\nContent-Type: application/json\r\n"
+                         b"Expect: 100-continue\r\nContent-Length: %d\r\n\r\n" % len(body))
+            server.requests_sent += 1
+            file = _OneFile(sock.makefile("rb"))
+            interim = file.readline() + file.readline()
+            require(interim == b"HTTP/1.1 100 Continue\r\n\r\n", "expected 100 Continue first, got %r" % interim)
+            sock.sendall(body)
+            response = http.client.HTTPResponse(file, method="POST")
+            response.begin()
+            answer = Response(response.status, response.headers, response.read())
+        finally:
+            sock.close()
+        self.check(answer, "POST", "/v1/plans", 201)
+
+    def expect_continue_too_large(self, server):
+        response = server.raw(b"POST /v1/plans HTTP/1.1\r\nHost: vsplan\r\nContent-Type: application/json\r\n"
+                              b"Expect: 100-continue\r\nContent-Length: %d\r\n\r\n" % (100 << 20))
+        self.check(response, "POST", "/v1/plans", 413, "payload_too_large")
+
+    def length_required(self, server):
+        response = server.raw(b"POST /v1/plans HTTP/1.1\r\nHost: vsplan\r\nContent-Type: application/json\r\n"
+                              b"Connection: close\r\n\r\n{}")
+        self.check(response, "*", "(length required)", 411, "length_required")
+
+    def head_too_large(self, server):
+        many = "".join("X-Field-%d: %d\r\n" % (i, i) for i in range(101))
+        for head in (many, "X-Large: " + "a" * 40000 + "\r\n"):
+            response = server.raw(("GET /healthz HTTP/1.1\r\nHost: vsplan\r\n" + head + "\r\n").encode())
+            self.check(response, "*", "(head too large)", 431, "header_fields_too_large")
+
     # ------------------------------------------------------ the other servers
+    def short_deadline_steps(self):
+        def slow_head(server):
+            started = time.monotonic()
+            response = server.raw(b"GET /healthz HTTP/1.1\r\nHost: vsplan\r\n")
+            elapsed_ms = (time.monotonic() - started) * 1000.0
+            self.check(response, "*", "(request too slow)", 408, "request_timeout")
+            require(elapsed_ms < SHORT_TIMEOUT_MS + 1000, "the 408 came after %.0f ms" % elapsed_ms)
+
+        def slow_body(server):
+            response = server.raw(b"POST /v1/plans HTTP/1.1\r\nHost: vsplan\r\nContent-Type: application/json\r\n"
+                                  b"Content-Length: 100\r\n\r\n{\"camera\"")
+            self.check(response, "*", "(request too slow)", 408, "request_timeout")
+
+        def no_room(server):
+            # Eight connections in the middle of their heads fill
+            # --max-connections 8; none is idle, so a ninth is refused.
+            partial = [self.raw_connection(server) for _ in range(8)]
+            try:
+                for sock in partial:
+                    sock.sendall(b"GET /healthz HTTP/1.1\r\n")
+                time.sleep(0.05)
+                started = time.monotonic()
+                refused = server.raw(b"GET /healthz HTTP/1.1\r\nHost: vsplan\r\n\r\n")
+                refused_ms = (time.monotonic() - started) * 1000.0
+                server.requests_sent += len(partial)
+                answers = [read_responses(sock, 1)[0] for sock in partial]
+            finally:
+                for sock in partial:
+                    sock.close()
+            self.check(refused, "*", "(no room for a connection)", 503, "overloaded")
+            require(refused_ms < 100.0, "the refusal took %.0f ms" % refused_ms)
+            for answer in answers:
+                self.check(answer, "*", "(request too slow)", 408, "request_timeout")
+
+        def queue_full(server):
+            self.wait_ready(server)
+            slow = compact(big_request(self.arguments.cli, self.arguments.scenarios, MAX_CORRESPONDENCES))
+            answers = []
+            thread = threading.Thread(target=lambda: answers.append(server.request("POST", "/v1/plans", slow)))
+            thread.start()
+            time.sleep(0.3)  # the slow plan holds the one worker
+            response = server.request("POST", "/v1/plans", compact(self.dice()))
+            thread.join(timeout=60)
+            self.check(response, "POST", "/v1/plans", 503, "overloaded")
+            require(response.header("Retry-After") == "1", "Retry-After %r" % response.header("Retry-After"))
+            require(answers, "the slow plan got no answer")
+            self.check(answers[0], "POST", "/v1/plans")
+
+        return [("a head that stops arriving is 408 request_timeout", slow_head),
+                ("a body that stops arriving is 408 request_timeout", slow_body),
+                ("with --max-connections 8 all reading, a ninth connection is 503 overloaded at once", no_room),
+                ("with --max-queued-plans 0 and the worker busy, a POST is 503 overloaded", queue_full)]
+
+    def access_steps(self):
+        bearer = {"Authorization": "Bearer " + API_TOKEN}
+
+        def open_routes(server):
+            self.health(server)
+            self.check(server.request("GET", "/readyz"), "GET", "/readyz", 200)
+
+        def unauthorized(server):
+            for method, path, headers, error in (("GET", "/metrics", {}, False),
+                                                 ("GET", "/openapi.yaml", {"Authorization": "Bearer wrong"}, True),
+                                                 ("POST", "/v1/plans", {}, False)):
+                body = compact(self.dice()) if method == "POST" else None
+                response = server.request(method, path, body, headers=headers)
+                self.check(response, "*", "(no bearer token)", 401, "unauthorized")
+                expected = 'Bearer realm="vsplan"' + (', error="invalid_token"' if error else "")
+                require(response.header("WWW-Authenticate") == expected,
+                        "WWW-Authenticate %r" % response.header("WWW-Authenticate"))
+
+        def authorized(server):
+            self.post_with(server, bearer)
+
+        def rate_limited(server):
+            # Burst 3, 1 per second: the POST above took one; the fourth
+            # request of this quick series is over the rate.
+            statuses = []
+            for _ in range(4):
+                response = server.request("GET", "/metrics", headers=bearer)
+                statuses.append(response.status)
+                if response.status == 429:
+                    self.check(response, "*", "(over the rate limit)", 429, "rate_limited")
+                    require(response.header("Retry-After") in ("1", "2"), "Retry-After %r" %
+                            response.header("Retry-After"))
+                    self.health(server)  # health is never limited
+                    return
+                self.check(response, "GET", "/metrics", 200)
+            raise CheckFailed("no 429 in %r" % statuses)
+
+        return [("GET /healthz and /readyz need no token", open_routes),
+                ("without the token, or with a wrong one, routes are 401 with WWW-Authenticate", unauthorized),
+                ("with the token a POST is 201", authorized),
+                ("past --rate-limit-burst at --rate-limit-rps 1 a request is 429 with Retry-After", rate_limited)]
+
+    def post_with(self, server, headers):
+        response = server.request("POST", "/v1/plans", compact(self.dice()), headers=headers)
+        self.check(response, "POST", "/v1/plans", 201)
+
+    def memory_steps(self):
+        def out_of_memory(server):
+            self.wait_ready(server)
+            body = big_request(self.arguments.cli, self.arguments.scenarios, MAX_CORRESPONDENCES)
+            self.post(server, body, 507, "out_of_memory")
+
+        def lives_on(server):
+            self.post(server, self.dice(), 201)
+            text = self.check(server.request("GET", "/metrics"), "GET", "/metrics", 200)
+            require(sample_value(text, "vsplan_worker_crashes_total") == 0, "a worker crashed on the memory limit")
+
+        return [("a plan beyond --worker-memory-bytes is 507 out_of_memory", out_of_memory),
+                ("then the same worker plans dice (201, no crash)", lives_on)]
+
     def deadline_steps(self):
         return [("POST dice is 503 deadline_exceeded", lambda s: self.post(s, self.dice(), 503, "deadline_exceeded")),
                 ("GET /healthz still 200 after the deadline", self.health)]
@@ -1145,6 +1416,14 @@ class ContractSuite:
                         self.crash_steps())
         self.run_server("server --workers 0", ["--workers", "0"], {}, self.no_worker_steps())
         self.run_server("server stopped during a POST", [], {}, self.drain_steps())
+        self.run_server("server with short deadlines, 8 connections and no plan queue",
+                        ["--header-timeout-ms", str(SHORT_TIMEOUT_MS), "--body-timeout-ms", str(SHORT_TIMEOUT_MS),
+                         "--max-connections", "8", "--workers", "1", "--max-queued-plans", "0"], {},
+                        self.short_deadline_steps())
+        self.run_server("server with an API token and a rate limit", ["--rate-limit-rps", "1", "--rate-limit-burst", "3"],
+                        {"VSPLAN_API_TOKEN": API_TOKEN}, self.access_steps())
+        self.run_server("server --worker-memory-bytes 100 MB", ["--worker-memory-bytes", "100000000"], {},
+                        self.memory_steps())
         self.run_server("server --max-body-bytes 32 MiB --plan-store-size 1",
                         ["--max-body-bytes", str(32 << 20), "--plan-store-size", "1"], {}, self.big_body_steps())
 
