@@ -26,6 +26,17 @@ namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
+// A plan the worker pool keeps off its last free worker (worker_pool.h):
+// one that asks for more than the planner's default time or brings many
+// correspondences, the two that make a plan slow (tests/bench/RESULTS.md).
+constexpr double kHeavyTimeLimitMs = 1000.0;  // PlannerOptions' default time_limit_ms
+constexpr std::size_t kHeavyCorrespondences = 32;
+
+bool IsHeavyPlan(const api::PlanRequest& request) {
+  const bool long_limit = request.planner && request.planner->time_limit_ms.value_or(0.0) > kHeavyTimeLimitMs;
+  return long_limit || request.problem.pixels_initial.size() > kHeavyCorrespondences;
+}
+
 constexpr const char* kPlanIdPattern = "[0-9a-f]{32}";
 // Client text quoted back in a problem (a media type, a path) is cut here:
 // an answer never grows with what the client sent.
@@ -303,10 +314,10 @@ void HttpService::PostPlan(const httplib::Request& request, httplib::Response& r
                     ""});
     return;
   }
-  PlanWithWorker(request.body, response);
+  PlanWithWorker(request.body, IsHeavyPlan(decoded.value()), response);
 }
 
-void HttpService::PlanWithWorker(const std::string& body, httplib::Response& response) {
+void HttpService::PlanWithWorker(const std::string& body, bool heavy, httplib::Response& response) {
   const Clock::time_point deadline =
       context.start + std::chrono::microseconds(static_cast<long long>(options_.request_timeout_ms * 1000.0));
   // The worker plans within the smaller of what is left of the request's
@@ -315,7 +326,7 @@ void HttpService::PlanWithWorker(const std::string& body, httplib::Response& res
       std::min(std::chrono::duration<double, std::milli>(deadline - Clock::now()).count(), options_.max_plan_time_ms);
   std::string answer;
   const std::string frame = std::to_string(budget_ms) + "\n" + body;
-  switch (pool_.Call(frame, deadline, &answer)) {
+  switch (pool_.Call(frame, heavy, deadline, &answer)) {
     case WorkerPool::Outcome::kAnswered:
       AnswerWorker(answer, response);
       return;

@@ -38,7 +38,7 @@ class HttpService {
  private:
   void RegisterRoutes();
   void PostPlan(const httplib::Request& request, httplib::Response& response);
-  void PlanWithWorker(const std::string& body, httplib::Response& response);
+  void PlanWithWorker(const std::string& body, bool heavy, httplib::Response& response);
   void GetPlan(const httplib::Request& request, httplib::Response& response);
   void GetPlot(const httplib::Request& request, httplib::Response& response);
   void GetReady(const httplib::Request& request, httplib::Response& response);

@@ -149,17 +149,30 @@ WorkerPool::Worker* WorkerPool::TakeLiveIdleWorker() {
   return nullptr;
 }
 
-WorkerPool::Worker* WorkerPool::AcquireIdle(Clock::time_point deadline) {
+bool WorkerPool::IsNextInLine(std::uint64_t ticket) const {
+  const std::size_t heavy_busy =
+      std::count_if(workers_.begin(), workers_.end(), [](const Worker& w) { return w.busy && w.heavy; });
+  const std::size_t heavy_cap = workers_.size() > 1 ? workers_.size() - 1 : workers_.size();
+  for (const Waiter& waiter : waiting_) {
+    if (!waiter.heavy || heavy_busy < heavy_cap) return waiter.ticket == ticket;
+  }
+  return false;
+}
+
+WorkerPool::Worker* WorkerPool::AcquireIdle(bool heavy, Clock::time_point deadline) {
   std::unique_lock<std::mutex> lock(mutex_);
   const std::uint64_t ticket = next_ticket_++;
-  waiting_.push_back(ticket);
+  waiting_.push_back({ticket, heavy});
   Worker* acquired = nullptr;
   while (!shut_down_) {
-    // First come, first served: only the oldest waiter takes a worker.
-    if (waiting_.front() == ticket && (acquired = TakeLiveIdleWorker()) != nullptr) break;
+    // First come, first served among the waiters that may take a worker now.
+    if (IsNextInLine(ticket) && (acquired = TakeLiveIdleWorker()) != nullptr) {
+      acquired->heavy = heavy;
+      break;
+    }
     if (idle_changed_.wait_until(lock, deadline) == std::cv_status::timeout) break;
   }
-  waiting_.erase(std::find(waiting_.begin(), waiting_.end(), ticket));
+  waiting_.erase(std::find_if(waiting_.begin(), waiting_.end(), [&](const Waiter& w) { return w.ticket == ticket; }));
   lock.unlock();
   idle_changed_.notify_all();  // the next in line may take the next worker
   return acquired;
@@ -169,12 +182,14 @@ void WorkerPool::Release(Worker* worker) {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     worker->busy = false;
+    worker->heavy = false;
   }
   idle_changed_.notify_all();
 }
 
-WorkerPool::Send WorkerPool::SendToIdleWorker(const std::string& request, Clock::time_point deadline, Worker** worker) {
-  *worker = AcquireIdle(deadline);
+WorkerPool::Send WorkerPool::SendToIdleWorker(const std::string& request, bool heavy, Clock::time_point deadline,
+                                              Worker** worker) {
+  *worker = AcquireIdle(heavy, deadline);
   if (*worker == nullptr) return Send::kNoWorker;
   if (WriteFrame((*worker)->fd, request) == FrameStatus::kOk) return Send::kSent;
   // The worker died before it read the request: nothing was started.
@@ -188,16 +203,17 @@ WorkerPool::Send WorkerPool::SendToIdleWorker(const std::string& request, Clock:
   return Send::kWorkerGone;
 }
 
-WorkerPool::Outcome WorkerPool::Call(const std::string& request, Clock::time_point deadline, std::string* response) {
+WorkerPool::Outcome WorkerPool::Call(const std::string& request, bool heavy, Clock::time_point deadline,
+                                     std::string* response) {
   if (size() == 0) return Outcome::kNoWorkers;
   Worker* worker = nullptr;
-  Send sent = SendToIdleWorker(request, deadline, &worker);
+  Send sent = SendToIdleWorker(request, heavy, deadline, &worker);
   if (sent == Send::kWorkerGone) {
     {
       const std::lock_guard<std::mutex> lock(mutex_);
       ++retries_;
     }
-    sent = SendToIdleWorker(request, deadline, &worker);
+    sent = SendToIdleWorker(request, heavy, deadline, &worker);
   }
   if (sent == Send::kNoWorker) return Outcome::kTimeout;
   if (sent == Send::kWorkerGone) return Outcome::kCrashed;

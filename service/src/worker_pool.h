@@ -11,8 +11,13 @@
 // only live workers. A worker is checked once more when it is handed a
 // request (a dead one's socket reads as hung up) and replaced then; a
 // request whose worker turns out dead before it took the request (the write
-// fails) is sent once to another worker. Requests wait for a worker in
-// arrival order.
+// fails) is sent once to another worker.
+//
+// Fairness: requests wait for a worker in arrival order, except that heavy
+// requests (the caller's judgement: long time limits, many features) never
+// hold the last worker of a pool of two or more; a light request behind
+// waiting heavy ones takes a worker they may not. Two clients that send
+// only the largest plans therefore leave a worker for everyone else.
 //
 // Memory: each worker runs under RLIMIT_AS = `memory_limit_bytes`; an
 // allocation beyond it fails inside the worker, which answers 507
@@ -50,7 +55,7 @@ class WorkerPool {
   };
   // Sends one request to an idle worker and waits for its answer, both until
   // `deadline`.
-  Outcome Call(const std::string& request, Clock::time_point deadline, std::string* response);
+  Outcome Call(const std::string& request, bool heavy, Clock::time_point deadline, std::string* response);
 
   int size() const;
   int idle() const;
@@ -66,6 +71,7 @@ class WorkerPool {
     pid_t pid = -1;
     int fd = -1;
     bool busy = false;
+    bool heavy = false;  // busy with a heavy request
     // Reaped by the supervisor: its pid may belong to another process now,
     // so it is never signalled again.
     bool exited = false;
@@ -74,10 +80,15 @@ class WorkerPool {
 
   void Spawn(Worker* worker);
   void Retire(Worker* worker);
-  Worker* AcquireIdle(Clock::time_point deadline);
+  struct Waiter {
+    std::uint64_t ticket;
+    bool heavy;
+  };
+  Worker* AcquireIdle(bool heavy, Clock::time_point deadline);
+  bool IsNextInLine(std::uint64_t ticket) const;
   Worker* TakeLiveIdleWorker();
   void Release(Worker* worker);
-  Send SendToIdleWorker(const std::string& request, Clock::time_point deadline, Worker** worker);
+  Send SendToIdleWorker(const std::string& request, bool heavy, Clock::time_point deadline, Worker** worker);
   void Supervise();
   void ReapExited(pid_t pid);
 
@@ -87,7 +98,7 @@ class WorkerPool {
   std::condition_variable idle_changed_;
   std::condition_variable children_changed_;
   std::vector<Worker> workers_;
-  std::deque<std::uint64_t> waiting_;  // tickets of the callers waiting for a worker, oldest first
+  std::deque<Waiter> waiting_;  // the callers waiting for a worker, oldest first
   std::uint64_t next_ticket_ = 0;
   long long crashes_ = 0;
   long long restarts_ = 0;
