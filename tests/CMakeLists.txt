@@ -31,6 +31,9 @@ endif()
 # The API contract: the real vsplan-server against api/openapi.yaml.
 add_subdirectory(contract)
 
+# The server under hostile clients, each attack with its figure.
+add_subdirectory(robustness)
+
 if(VSPLAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
