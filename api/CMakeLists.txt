@@ -11,8 +11,14 @@ add_library(vsplan_api
   src/estimate_codec.cc
   src/plan_conversion.cc
   src/plan_codec.cc
-  src/plan_plot.cc
 )
 add_library(vsplan::api ALIAS vsplan_api)
 target_include_directories(vsplan_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vsplan_api PUBLIC vsplan::core nlohmann_json::nlohmann_json PRIVATE vsplan_warnings)
+
+# vsplan_plot: the SVG pictures of a plan (from its JSON), apart from the wire
+# contract: the service's plot route and `vsplan show` use it.
+add_library(vsplan_plot plot/src/plan_plot.cc)
+add_library(vsplan::plot ALIAS vsplan_plot)
+target_include_directories(vsplan_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/plot/include)
+target_link_libraries(vsplan_plot PUBLIC nlohmann_json::nlohmann_json PRIVATE Eigen3::Eigen vsplan_warnings)

@@ -22,5 +22,5 @@ add_executable(vsplan-server
   src/problem.cc
   src/http_service.cc
 )
-target_link_libraries(vsplan-server PRIVATE vsplan::api vsplan::core PkgConfig::HTTPLIB Threads::Threads
+target_link_libraries(vsplan-server PRIVATE vsplan::api vsplan::plot vsplan::core PkgConfig::HTTPLIB Threads::Threads
   nlohmann_json::nlohmann_json vsplan_warnings)

@@ -20,7 +20,7 @@ function(vsplan_add_test_folder folder)
 endfunction()
 
 vsplan_add_test_folder(core vsplan::core_internal opencv_core opencv_calib3d opencv_ccalib)
-vsplan_add_test_folder(api vsplan::api vsplan::core_internal)
+vsplan_add_test_folder(api vsplan::api vsplan::plot vsplan::core_internal)
 if(TARGET vsplan_api_tests)
   add_dependencies(vsplan_api_tests vsplan)
 endif()

@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "vsplan/api/json_error.h"
-#include "vsplan/api/plan_plot.h"
+#include "vsplan/api/plot/plan_plot.h"
 
 namespace {
 

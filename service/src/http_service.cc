@@ -1,7 +1,7 @@
 // Eigen (through the api headers) before httplib.h: httplib pulls in
 // <resolv.h>, whose _res macro breaks Eigen's product kernels.
 #include "vsplan/api/json_error.h"
-#include "vsplan/api/plan_plot.h"
+#include "vsplan/api/plot/plan_plot.h"
 #include "vsplan/api/request_codec.h"
 // clang-format off
 #include "http_service.h"

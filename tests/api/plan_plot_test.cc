@@ -5,7 +5,7 @@
 // views hold only their panels, and nothing in a plan makes it throw. The
 // `vsplan show` tests run once the command is wired into the CLI.
 
-#include "vsplan/api/plan_plot.h"
+#include "vsplan/api/plot/plan_plot.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>

@@ -1,4 +1,4 @@
-#include "vsplan/api/plan_plot.h"
+#include "vsplan/api/plot/plan_plot.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
