@@ -51,14 +51,14 @@ vsplan_core_subsystem(certify
           constraint_atoms.cc path_certificate.cc motion_certificate.cc
   DEPENDS vsplan_core_path vsplan_core_scene)
 vsplan_core_subsystem(solvers
-  SOURCES solver_lock.cc sos_csdp.cc qp_banded.cc
+  SOURCES solver_lock.cc dense_nlp.cc sos_csdp.cc qp_banded.cc
   DEPENDS vsplan_core_base
-  PRIVATE_LIBS csdp::csdp)
+  PRIVATE_LIBS csdp::csdp PkgConfig::IPOPT)
 vsplan_core_subsystem(planners
   SOURCES plan.cc plan_camera_motion.cc estimate_and_plan.cc plan_samples.cc maxmin_planner.cc
           sos_gram.cc sos_program.cc sos_planner.cc pbvs_planner.cc
   DEPENDS vsplan_core_certify vsplan_core_estimation
-  PRIVATE_LIBS vsplan_core_certify_internal vsplan_core_solvers_internal PkgConfig::IPOPT)
+  PRIVATE_LIBS vsplan_core_certify_internal vsplan_core_solvers_internal)
 vsplan_core_subsystem(sim
   SOURCES synthetic_scene.cc
   DEPENDS vsplan_core_estimation

@@ -273,23 +273,6 @@ TEST(PolynomialTest, ConstraintShapedProductMatchesPointwise) {
   }
 }
 
-TEST(PolynomialTest, ComposeWithAnAffineMap) {
-  const Polynomial p = Polynomial::FromRoots({0.2, 0.45, 0.8}, -2.0);
-  // Halving the argument is exact: coefficient k scales by 2^-k.
-  const Polynomial halved = p.Compose(0.0, 0.5);
-  for (int k = 0; k <= 3; ++k) EXPECT_EQ(halved.Coefficient(k), std::ldexp(p.Coefficient(k), -k));
-  // A general affine map, against evaluation at the mapped argument.
-  const double offset = 0.3;
-  const double scale = 0.55;
-  const Polynomial q = p.Compose(offset, scale);
-  EXPECT_EQ(q.Degree(), 3);
-  for (int i = 0; i <= 50; ++i) {
-    const double w = i / 50.0;
-    const double bound = 16 * 3 * kUnitRoundoff * AbsoluteValueSum(p, std::abs(offset) + std::abs(scale));
-    EXPECT_NEAR(q.Evaluate(w), EvaluateLongDouble(p, offset + static_cast<long double>(scale) * w), bound) << w;
-  }
-}
-
 // The stated bound covers the actual rounding of Horner's rule, and is
 // within three orders of magnitude of the worst rounding observed on
 // ill-conditioned points (near clustered roots), i.e. it is not vacuous.

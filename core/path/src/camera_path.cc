@@ -158,11 +158,6 @@ std::array<Polynomial, 4> CameraPath::EulerParameterPolynomials() const {
           ComponentPolynomial(rotation_coefficients_, 2), ComponentPolynomial(rotation_coefficients_, 3)};
 }
 
-Polynomial CameraPath::EulerParameterNormSquared() const {
-  const std::array<Polynomial, 4> r = EulerParameterPolynomials();
-  return r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
-}
-
 std::array<Polynomial, 3> CameraPath::TranslationPolynomials() const {
   return {ComponentPolynomial(translation_coefficients_, 0), ComponentPolynomial(translation_coefficients_, 1),
           ComponentPolynomial(translation_coefficients_, 2)};

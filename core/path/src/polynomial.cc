@@ -88,13 +88,6 @@ Polynomial Polynomial::Derivative() const {
   return Polynomial(std::move(d));
 }
 
-Polynomial Polynomial::Compose(double offset, double scale) const {
-  const Polynomial inner({offset, scale});
-  Polynomial q({coefficients_.back()});
-  for (int k = Degree() - 1; k >= 0; --k) q = q * inner + Polynomial({coefficients_[static_cast<size_t>(k)]});
-  return q;
-}
-
 Polynomial Polynomial::operator-() const { return *this * -1.0; }
 
 Polynomial Polynomial::operator+(const Polynomial& other) const {

@@ -1,9 +1,9 @@
 #include "vsplan/core/planners/estimate_and_plan.h"
 
 #include <algorithm>
-#include <chrono>
 #include <vector>
 
+#include "elapsed_time.h"
 #include "vsplan/core/planners/plan_camera_motion.h"
 
 namespace vsplan {
@@ -51,11 +51,11 @@ PlanningScene MakePlanningScene(const EstimationProblem& problem, const Relative
 
 Result<PlanningRun> EstimateAndPlan(const EstimationProblem& problem, const PlanConstraints& constraints,
                                     const PlannerOptions& options, const EstimationOptions& estimation_options) {
-  const auto start = std::chrono::steady_clock::now();
+  const SteadyClock::time_point start = SteadyClock::now();
   Result<RelativePoseEstimate> estimate = EstimateRelativePose(problem, estimation_options);
   if (!estimate) return estimate.error();
   PlanningRun run;
-  run.estimation_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  run.estimation_ms = MillisecondsSince(start);
   run.estimate = std::move(estimate).value();
   run.scene = MakePlanningScene(problem, run.estimate);
   run.constraints = constraints;

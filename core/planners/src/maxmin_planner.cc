@@ -1,16 +1,13 @@
 #include "maxmin_planner.h"
 
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
-#include <IpTNLP.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <string>
 
-#include "solver_lock.h"
+#include "dense_nlp.h"
+#include "elapsed_time.h"
 #include "vsplan/core/certify/constraint_atoms.h"
 #include "vsplan/core/certify/path_certificate.h"
 
@@ -18,7 +15,7 @@ namespace vsplan {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = SteadyClock;
 
 // Interior samples of the first solve; the ends are fixed by the boundary
 // conditions, so no choice of x changes the atoms there.
@@ -44,10 +41,6 @@ constexpr double kFeasibleSlackCap = 0.02;
 // of the scene size.
 constexpr double kRotationCoefficientBound = 3.0;
 constexpr double kTranslationCoefficientBound = 4.0;
-
-double MillisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // What the NLP is about: the scene, its atoms and the path's shape. The
 // decision vector y scales the free coefficients x = diag(scales) y so that
@@ -81,19 +74,15 @@ Eigen::VectorXd StraightLineFreeCoefficients(const PlanningScene& scene, int sig
   return x;
 }
 
-// The primal-dual point of a finished solve, to start the next round from:
-// Ipopt's bound multipliers and the constraint multipliers of the pairs then
-// present (pairs added later start at zero).
-struct WarmStart {
-  Eigen::VectorXd x;  // y then s
-  Eigen::VectorXd z_lower, z_upper, lambda;
-};
-
-class EpigraphNlp : public Ipopt::TNLP {
+// The epigraph NLP of maxmin_planner.h over z = (y, s):
+//   min -s + (kRegularization / 2) |y - y_line|^2
+//   s.t. slack_a(y, w) - s >= 0 for every (sample, atom) pair,
+// with y boxed and s <= s_cap.
+class EpigraphNlp : public DenseNlp {
  public:
   EpigraphNlp(const MaxMinProblem& problem, const std::vector<double>& samples, const std::vector<SamplePair>& pairs,
               const Eigen::VectorXd& y_start, double s_start, double s_cap)
-      : problem_(problem), samples_(samples), pairs_(pairs), y_(y_start), s_start_(s_start), s_cap_(s_cap) {
+      : problem_(problem), samples_(samples), pairs_(pairs), y_start_(y_start), s_start_(s_start), s_cap_(s_cap) {
     needed_.resize(samples_.size());
     for (const SamplePair& pair : pairs_) needed_[pair.sample].push_back(pair.atom);
     for (std::vector<int>& atoms : needed_) {
@@ -102,56 +91,32 @@ class EpigraphNlp : public Ipopt::TNLP {
     }
   }
 
-  const Eigen::VectorXd& solution() const { return y_; }
-  const WarmStart& final_point() const { return final_; }
-  void set_warm_start(const WarmStart* warm) { warm_ = warm; }
-  double epigraph() const { return s_; }
+  double s_cap() const { return s_cap_; }
 
-  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
-                    IndexStyleEnum& index_style) override {
-    n = static_cast<Ipopt::Index>(y_.size()) + 1;
-    m = static_cast<Ipopt::Index>(pairs_.size());
-    nnz_jac_g = n * m;            // dense
-    nnz_h_lag = n * (n - 1) / 2;  // the lower triangle of the y block
-    index_style = C_STYLE;
-    return true;
+  int variable_count() const override { return static_cast<int>(y_start_.size()) + 1; }
+  int constraint_count() const override { return static_cast<int>(pairs_.size()); }
+
+  void Bounds(Eigen::VectorXd* x_lower, Eigen::VectorXd* x_upper, Eigen::VectorXd* g_lower,
+              Eigen::VectorXd* g_upper) const override {
+    const int n = variable_count();
+    *x_lower = Eigen::VectorXd(n);
+    *x_upper = Eigen::VectorXd(n);
+    for (int i = 0; i + 1 < n; ++i) {
+      const double bound = CoefficientBound(i);
+      (*x_lower)(i) = -bound;
+      (*x_upper)(i) = bound;
+    }
+    (*x_lower)(n - 1) = -kNlpInfinity;
+    (*x_upper)(n - 1) = s_cap_;
+    *g_lower = Eigen::VectorXd::Zero(constraint_count());
+    *g_upper = Eigen::VectorXd::Constant(constraint_count(), kNlpInfinity);
   }
 
-  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
-                       Ipopt::Number* g_u) override {
-    const int rotation_count = 4 * (problem_.rotation_degree - 1);
-    for (Ipopt::Index i = 0; i + 1 < n; ++i) {
-      const double bound = i < rotation_count ? kRotationCoefficientBound : kTranslationCoefficientBound;
-      x_l[i] = -bound;
-      x_u[i] = bound;
-    }
-    x_l[n - 1] = -1e19;
-    x_u[n - 1] = s_cap_;
-    std::fill(g_l, g_l + m, 0.0);
-    std::fill(g_u, g_u + m, 1e19);
-    return true;
-  }
-
-  bool get_starting_point(Ipopt::Index n, bool, Ipopt::Number* x, bool init_z, Ipopt::Number* z_lower,
-                          Ipopt::Number* z_upper, Ipopt::Index m, bool init_lambda, Ipopt::Number* lambda) override {
-    if (warm_ != nullptr) {
-      Eigen::Map<Eigen::VectorXd>(x, n) = warm_->x;
-      x[n - 1] = std::min(x[n - 1], s_cap_);
-      if (init_z) {
-        Eigen::Map<Eigen::VectorXd>(z_lower, n) = warm_->z_lower;
-        Eigen::Map<Eigen::VectorXd>(z_upper, n) = warm_->z_upper;
-      }
-      if (init_lambda) {
-        for (Ipopt::Index k = 0; k < m; ++k) lambda[k] = k < warm_->lambda.size() ? warm_->lambda(k) : 0.0;
-      }
-      return true;
-    }
-    for (Ipopt::Index i = 0; i + 1 < n; ++i)
-      x[i] = std::clamp(y_(i), -kRotationCoefficientBound, kRotationCoefficientBound);
-    for (Ipopt::Index i = 4 * (problem_.rotation_degree - 1); i + 1 < n; ++i)
-      x[i] = std::clamp(y_(i), -kTranslationCoefficientBound, kTranslationCoefficientBound);
-    x[n - 1] = std::min(s_start_, s_cap_);
-    return true;
+  Eigen::VectorXd StartingPoint() const override {
+    Eigen::VectorXd x(variable_count());
+    for (int i = 0; i < y_start_.size(); ++i) x(i) = std::clamp(y_start_(i), -CoefficientBound(i), CoefficientBound(i));
+    x(y_start_.size()) = std::min(s_start_, s_cap_);
+    return x;
   }
 
   // -s + (kRegularization / 2) |y - y_line|^2: the max–min value is invariant
@@ -159,62 +124,86 @@ class EpigraphNlp : public Ipopt::TNLP {
   // phi(w) with phi quadratic), which leaves a flat valley of optima; the
   // small pull towards the straight line makes the optimum unique and the
   // NLP well conditioned, at a cost of at most kRegularization |dy|^2 / 2 in s.
-  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number& objective) override {
-    const Eigen::Map<const Eigen::VectorXd> y(x, n - 1);
-    objective = -x[n - 1] + 0.5 * kRegularization * (y - problem_.y_line).squaredNorm();
+  bool Objective(const Eigen::VectorXd& x, double* value) override {
+    *value = -x(x.size() - 1) + 0.5 * kRegularization * (Y(x) - problem_.y_line).squaredNorm();
     return true;
   }
 
-  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* gradient) override {
-    const Eigen::Map<const Eigen::VectorXd> y(x, n - 1);
-    Eigen::Map<Eigen::VectorXd>(gradient, n - 1) = kRegularization * (y - problem_.y_line);
-    gradient[n - 1] = -1.0;
+  bool ObjectiveGradient(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) override {
+    *gradient = Eigen::VectorXd(x.size());
+    gradient->head(x.size() - 1) = kRegularization * (Y(x) - problem_.y_line);
+    (*gradient)(x.size() - 1) = -1.0;
     return true;
   }
 
-  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Number* g) override {
-    if (!Update(n, x, new_x)) return false;
-    for (Ipopt::Index k = 0; k < m; ++k) g[k] = slack_[pairs_[k].sample](pairs_[k].atom) - x[n - 1];
+  bool Constraints(const Eigen::VectorXd& x, Eigen::VectorXd* values) override {
+    if (!Update(Y(x))) return false;
+    *values = Eigen::VectorXd(pairs_.size());
+    for (size_t k = 0; k < pairs_.size(); ++k)
+      (*values)(k) = slack_[pairs_[k].sample](pairs_[k].atom) - x(x.size() - 1);
     return true;
   }
 
-  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Index, Ipopt::Index* rows,
-                  Ipopt::Index* cols, Ipopt::Number* values) override {
-    if (values == nullptr) {
-      for (Ipopt::Index k = 0, e = 0; k < m; ++k) {
-        for (Ipopt::Index j = 0; j < n; ++j, ++e) {
-          rows[e] = k;
-          cols[e] = j;
-        }
+  bool ConstraintJacobian(const Eigen::VectorXd& x, Eigen::MatrixXd* jacobian) override {
+    if (!Update(Y(x))) return false;
+    *jacobian = Eigen::MatrixXd(pairs_.size(), x.size());
+    for (size_t k = 0; k < pairs_.size(); ++k) {
+      jacobian->row(k).head(x.size() - 1) = slack_jacobian_[pairs_[k].sample].row(pairs_[k].atom);
+      (*jacobian)(k, x.size() - 1) = -1.0;
+    }
+    return true;
+  }
+
+  // objective_factor kRegularization I + sum_k lambda_k d^2 slack_k / dy^2
+  // (s enters linearly), with the second derivatives by forward differences
+  // of the exact Jacobians, and only for the pairs whose multiplier matters:
+  // the interior point keeps the others at ~mu / slack, which adds nothing
+  // the Newton step needs. An exact Hessian lets Ipopt take Newton steps; its
+  // limited-memory alternative needs ~3 times the iterations here and several
+  // MUMPS solves each.
+  bool LagrangianHessian(const Eigen::VectorXd& x, double objective_factor, const Eigen::VectorXd& multipliers,
+                         Eigen::MatrixXd* hessian) override {
+    const Eigen::VectorXd y = Y(x);
+    if (!Update(y)) return false;
+    const int ny = static_cast<int>(y.size());
+    Eigen::MatrixXd H = objective_factor * kRegularization * Eigen::MatrixXd::Identity(ny, ny);
+    const double largest = multipliers.size() > 0 ? multipliers.cwiseAbs().maxCoeff() : 0.0;
+    std::vector<std::vector<int>> active(samples_.size());
+    std::vector<int> active_pairs;
+    for (int k = 0; k < multipliers.size(); ++k) {
+      if (std::abs(multipliers(k)) <= kNegligibleMultiplier * largest) continue;
+      active[pairs_[k].sample].push_back(pairs_[k].atom);
+      active_pairs.push_back(k);
+    }
+    std::vector<Eigen::VectorXd> slack_step;
+    std::vector<Eigen::MatrixXd> jacobian_step;
+    for (int j = 0; j < ny && !active_pairs.empty(); ++j) {
+      Eigen::VectorXd stepped = y;
+      const double h = kHessianStep * (1.0 + std::abs(stepped(j)));
+      stepped(j) += h;
+      if (!Slacks(stepped, active, &slack_step, &jacobian_step)) return false;
+      for (int k : active_pairs) {
+        const SamplePair& pair = pairs_[k];
+        H.col(j) +=
+            multipliers(k) *
+            (jacobian_step[pair.sample].row(pair.atom) - slack_jacobian_[pair.sample].row(pair.atom)).transpose() / h;
       }
-      return true;
     }
-    if (!Update(n, x, new_x)) return false;
-    for (Ipopt::Index k = 0, e = 0; k < m; ++k) {
-      const Eigen::MatrixXd& J = slack_jacobian_[pairs_[k].sample];
-      for (Ipopt::Index j = 0; j + 1 < n; ++j, ++e) values[e] = J(pairs_[k].atom, j);
-      values[e++] = -1.0;
-    }
+    *hessian = Eigen::MatrixXd::Zero(x.size(), x.size());
+    hessian->topLeftCorner(ny, ny) = 0.5 * (H + H.transpose());
     return true;
-  }
-
-  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* z_lower,
-                         const Ipopt::Number* z_upper, Ipopt::Index m, const Ipopt::Number*,
-                         const Ipopt::Number* lambda, Ipopt::Number, const Ipopt::IpoptData*,
-                         Ipopt::IpoptCalculatedQuantities*) override {
-    y_ = Eigen::Map<const Eigen::VectorXd>(x, n - 1);
-    s_ = x[n - 1];
-    final_.x = Eigen::Map<const Eigen::VectorXd>(x, n);
-    final_.z_lower = Eigen::Map<const Eigen::VectorXd>(z_lower, n);
-    final_.z_upper = Eigen::Map<const Eigen::VectorXd>(z_upper, n);
-    final_.lambda = Eigen::Map<const Eigen::VectorXd>(lambda, m);
   }
 
  private:
-  // Normalized slacks and their y-derivatives at every sample, for x.
-  bool Update(Ipopt::Index n, const Ipopt::Number* x, bool new_x) {
-    const Eigen::Map<const Eigen::VectorXd> y(x, n - 1);
-    if (!new_x && evaluated_ && y == evaluated_y_) return evaluation_ok_;
+  static Eigen::VectorXd Y(const Eigen::VectorXd& x) { return x.head(x.size() - 1); }
+
+  double CoefficientBound(int i) const {
+    return i < 4 * (problem_.rotation_degree - 1) ? kRotationCoefficientBound : kTranslationCoefficientBound;
+  }
+
+  // Normalized slacks and their y-derivatives at every sample, for y.
+  bool Update(const Eigen::VectorXd& y) {
+    if (evaluated_ && y == evaluated_y_) return evaluation_ok_;
     evaluated_ = true;
     evaluated_y_ = y;
     evaluation_ok_ = Slacks(y, needed_, &slack_, &slack_jacobian_);
@@ -250,69 +239,12 @@ class EpigraphNlp : public Ipopt::TNLP {
     return true;
   }
 
- public:
-  // The Hessian of the Lagrangian, obj_factor kRegularization I +
-  // sum_k lambda_k d^2 slack_k / dy^2 (s enters linearly), with the second
-  // derivatives by forward differences of the exact Jacobians. An exact
-  // Hessian lets Ipopt take Newton steps; its limited-memory alternative
-  // needs ~3 times the iterations here and several MUMPS solves each.
-  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor, Ipopt::Index m,
-              const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* rows, Ipopt::Index* cols,
-              Ipopt::Number* values) override {
-    const int ny = n - 1;
-    if (values == nullptr) {
-      for (int i = 0, e = 0; i < ny; ++i) {
-        for (int j = 0; j <= i; ++j, ++e) {
-          rows[e] = i;
-          cols[e] = j;
-        }
-      }
-      return true;
-    }
-    if (!Update(n, x, new_x)) return false;
-    Eigen::MatrixXd H = obj_factor * kRegularization * Eigen::MatrixXd::Identity(ny, ny);
-    // Only the pairs whose multiplier matters: the interior point keeps the
-    // others at ~mu / slack, which adds nothing the Newton step needs.
-    double largest = 0.0;
-    for (Ipopt::Index k = 0; k < m; ++k) largest = std::max(largest, std::abs(lambda[k]));
-    std::vector<std::vector<int>> active(samples_.size());
-    std::vector<Ipopt::Index> active_pairs;
-    for (Ipopt::Index k = 0; k < m; ++k) {
-      if (std::abs(lambda[k]) <= kNegligibleMultiplier * largest) continue;
-      active[pairs_[k].sample].push_back(pairs_[k].atom);
-      active_pairs.push_back(k);
-    }
-    std::vector<Eigen::VectorXd> slack_step;
-    std::vector<Eigen::MatrixXd> jacobian_step;
-    for (int j = 0; j < ny && !active_pairs.empty(); ++j) {
-      Eigen::VectorXd y = evaluated_y_;
-      const double h = kHessianStep * (1.0 + std::abs(y(j)));
-      y(j) += h;
-      if (!Slacks(y, active, &slack_step, &jacobian_step)) return false;
-      for (Ipopt::Index k : active_pairs) {
-        const SamplePair& pair = pairs_[k];
-        H.col(j) +=
-            lambda[k] *
-            (jacobian_step[pair.sample].row(pair.atom) - slack_jacobian_[pair.sample].row(pair.atom)).transpose() / h;
-      }
-    }
-    H = 0.5 * (H + H.transpose()).eval();
-    for (int i = 0, e = 0; i < ny; ++i) {
-      for (int j = 0; j <= i; ++j, ++e) values[e] = H(i, j);
-    }
-    return true;
-  }
-
- private:
   const MaxMinProblem& problem_;
   const std::vector<double>& samples_;
   const std::vector<SamplePair>& pairs_;
-  Eigen::VectorXd y_;
-  const WarmStart* warm_ = nullptr;
-  WarmStart final_;
+  Eigen::VectorXd y_start_;
   double s_start_;
   double s_cap_;
-  double s_ = 0.0;
   bool evaluated_ = false;
   bool evaluation_ok_ = false;
   Eigen::VectorXd evaluated_y_;
@@ -320,79 +252,6 @@ class EpigraphNlp : public Ipopt::TNLP {
   std::vector<Eigen::VectorXd> slack_;
   std::vector<Eigen::MatrixXd> slack_jacobian_;
 };
-
-std::string IpoptStatusName(Ipopt::ApplicationReturnStatus status) {
-  switch (status) {
-    case Ipopt::Solve_Succeeded:
-      return "solve_succeeded";
-    case Ipopt::Solved_To_Acceptable_Level:
-      return "solved_to_acceptable_level";
-    case Ipopt::Infeasible_Problem_Detected:
-      return "infeasible_problem_detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small:
-      return "search_direction_becomes_too_small";
-    case Ipopt::Diverging_Iterates:
-      return "diverging_iterates";
-    case Ipopt::User_Requested_Stop:
-      return "user_requested_stop";
-    case Ipopt::Feasible_Point_Found:
-      return "feasible_point_found";
-    case Ipopt::Maximum_Iterations_Exceeded:
-      return "maximum_iterations_exceeded";
-    case Ipopt::Restoration_Failed:
-      return "restoration_failed";
-    case Ipopt::Error_In_Step_Computation:
-      return "error_in_step_computation";
-    case Ipopt::Maximum_CpuTime_Exceeded:
-      return "maximum_cpu_time_exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom:
-      return "not_enough_degrees_of_freedom";
-    case Ipopt::Invalid_Problem_Definition:
-      return "invalid_problem_definition";
-    case Ipopt::Invalid_Option:
-      return "invalid_option";
-    case Ipopt::Invalid_Number_Detected:
-      return "invalid_number_detected";
-    default:
-      return "ipopt_error_" + std::to_string(static_cast<int>(status));
-  }
-}
-
-// True for the statuses after which the final point is a usable iterate.
-bool IsUsable(Ipopt::ApplicationReturnStatus status) {
-  return status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level ||
-         status == Ipopt::Maximum_Iterations_Exceeded || status == Ipopt::Maximum_CpuTime_Exceeded ||
-         status == Ipopt::Search_Direction_Becomes_Too_Small || status == Ipopt::Feasible_Point_Found ||
-         status == Ipopt::Restoration_Failed;
-}
-
-struct SolveOutcome {
-  Ipopt::ApplicationReturnStatus status;
-  int iterations;
-};
-
-SolveOutcome SolveEpigraph(EpigraphNlp* nlp, double cpu_seconds, bool warm) {
-  const std::lock_guard<std::mutex> lock(IpoptMutex());
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetIntegerValue("print_level", 0);
-  app->Options()->SetStringValue("sb", "yes");  // no banner
-  app->Options()->SetStringValue("mu_strategy", "adaptive");
-  app->Options()->SetNumericValue("tol", 1e-6);
-  app->Options()->SetNumericValue("acceptable_tol", 1e-4);
-  app->Options()->SetIntegerValue("max_iter", kMaxIpoptIterations);
-  app->Options()->SetNumericValue("max_cpu_time", std::max(cpu_seconds, 1e-3));
-  if (warm) {  // a round after the first: start near the previous optimum
-    app->Options()->SetStringValue("warm_start_init_point", "yes");
-    app->Options()->SetNumericValue("warm_start_bound_push", 1e-6);
-    app->Options()->SetNumericValue("warm_start_mult_bound_push", 1e-6);
-    app->Options()->SetNumericValue("mu_init", 1e-5);
-  }
-  if (app->Initialize("") != Ipopt::Solve_Succeeded) return {Ipopt::Invalid_Option, 0};  // "" = no ipopt.opt
-  Ipopt::SmartPtr<Ipopt::TNLP> owned(nlp);
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(owned);
-  const int iterations = IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
-  return {status, iterations};
-}
 
 // The outer (active-set) loop over the sample set.
 class MaxMinSearch {
@@ -404,28 +263,33 @@ class MaxMinSearch {
   void Run(Eigen::VectorXd y, Plan* plan) {
     const double s_cap = SlackCap(problem_.PathOf(y));
     SeedSamples(problem_.PathOf(y), s_cap);
-    WarmStart warm;
+    NlpPoint warm;
     for (int round = 0; round < kMaxActiveSetRounds; ++round) {
       const double remaining_s = (options_.time_limit_ms - MillisecondsSince(start_)) / 1000.0;
       if (remaining_s <= 0.0) {
         timed_out_ = true;
         break;
       }
-      auto* nlp = new EpigraphNlp(problem_, samples_, pairs_, y, StartingSlack(y), s_cap);
-      Ipopt::SmartPtr<Ipopt::TNLP> keep(nlp);  // the application shares ownership
-      if (round > 0) nlp->set_warm_start(&warm);
-      const SolveOutcome outcome = SolveEpigraph(nlp, remaining_s, round > 0);
-      plan->solver.iterations += outcome.iterations;
+      EpigraphNlp nlp(problem_, samples_, pairs_, y, StartingSlack(y), s_cap);
+      NlpSolveOptions solve_options;
+      solve_options.max_iterations = kMaxIpoptIterations;
+      solve_options.max_cpu_seconds = remaining_s;
+      if (round > 0) {
+        warm.x(warm.x.size() - 1) = std::min(warm.x(warm.x.size() - 1), s_cap);
+        solve_options.warm_start = &warm;
+      }
+      const NlpResult result = SolveDenseNlp(nlp, solve_options);
+      plan->solver.iterations += result.iterations;
       plan->solver.solves += 1;
-      plan->solver.status = IpoptStatusName(outcome.status);
-      if (outcome.status == Ipopt::Maximum_CpuTime_Exceeded) timed_out_ = true;
-      if (!IsUsable(outcome.status)) {
+      plan->solver.status = result.status_name;
+      if (result.status == NlpStatus::kTimeLimit) timed_out_ = true;
+      if (!result.usable()) {
         failed_ = true;
         break;
       }
-      y = nlp->solution();
-      warm = nlp->final_point();
-      const bool converged = Offer(y, nlp->epigraph());
+      warm = result.final_point;
+      y = warm.x.head(warm.x.size() - 1);
+      const bool converged = Offer(y, warm.x(warm.x.size() - 1));
       if (converged || timed_out_) break;
       if (options_.objective == PlannerObjective::kFeasible && best_certificate_.certified) break;
     }

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "elapsed_time.h"
 #include "qp_banded.h"
 #include "vsplan/core/geometry/rotation.h"
 
@@ -14,7 +15,7 @@ namespace vsplan {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = SteadyClock;
 using internal::BandedQp;
 using internal::BandedQpSolution;
 using internal::BandedQpStatus;
@@ -33,10 +34,6 @@ constexpr int kHessianBandwidth = 11;
 constexpr double kSpeedPenaltyWeight = 10.0;
 // Two exchange points of an atom closer than this fraction of Ts are one.
 constexpr double kSameInstant = 1e-9;
-
-double MillisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // ---------------------------------------------------------------------------
 // Step 1: the rotation about the fixed axis (Wang §IV-A, (17), (19)).

@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "elapsed_time.h"
 #include "sos_csdp.h"
 #include "sos_program.h"
 #include "vsplan/core/certify/constraint_atoms.h"
@@ -23,9 +24,7 @@ namespace {
 using sos_internal::AffinePolynomial;
 using sos_internal::Fixed;
 using sos_internal::SosConstraint;
-using Clock = std::chrono::steady_clock;
-
-Polynomial Constant(double value) { return Polynomial(std::vector<double>{value}); }
+using Clock = SteadyClock;
 
 // ---------------------------------------------------------------------------
 // The path as polynomials: |r(w)|^2, t(w; xi) and every c_i(w; xi).
@@ -75,7 +74,7 @@ PathPolynomials AffinePathModel(const PlanningScene& scene, const TranslationMod
   for (const Eigen::Vector3d& h : scene.points_initial) {
     std::array<AffinePolynomial, 3> c;
     for (int k = 0; k < 3; ++k) {
-      const AffinePolynomial offset = Fixed(Constant(h(k))) - path.t[k];
+      const AffinePolynomial offset = Fixed(Polynomial::Constant(h(k))) - path.t[k];
       for (int axis = 0; axis < 3; ++axis) c[axis] = c[axis] + E_transpose_columns[k][axis] * offset;
     }
     path.c.push_back(c);
@@ -122,10 +121,10 @@ AffinePolynomial ImageConstraint(const ConstraintAtom& atom, const PlanningScene
 // The obstacle bound at t_ref: 2 (t_ref - o)^T (t - o) - |t_ref - o|^2 - d^2.
 AffinePolynomial ObstacleConstraint(const ConstraintAtom& atom, const std::array<AffinePolynomial, 3>& t,
                                     const std::array<Polynomial, 3>& t_reference) {
-  AffinePolynomial h = Fixed(Constant(-atom.required * atom.required));
+  AffinePolynomial h = Fixed(Polynomial::Constant(-atom.required * atom.required));
   for (int k = 0; k < 3; ++k) {
-    const Polynomial reference_offset = t_reference[k] - Constant(atom.vector_initial(k));
-    h = h + (2.0 * reference_offset) * (t[k] - Fixed(Constant(atom.vector_initial(k))));
+    const Polynomial reference_offset = t_reference[k] - Polynomial::Constant(atom.vector_initial(k));
+    h = h + (2.0 * reference_offset) * (t[k] - Fixed(Polynomial::Constant(atom.vector_initial(k))));
     h = h - Fixed(reference_offset * reference_offset);
   }
   return h;
@@ -143,12 +142,13 @@ std::pair<AffinePolynomial, Polynomial> RawConstraint(const ConstraintAtom& atom
     case ConstraintKind::kDepth:
       return {path.c[atom.index][2] - Fixed(atom.required * path.norm_squared), atom.reference * path.norm_squared};
     case ConstraintKind::kWorkspace: {
-      AffinePolynomial h = Fixed(Constant(-atom.offset_m));
+      AffinePolynomial h = Fixed(Polynomial::Constant(-atom.offset_m));
       for (int k = 0; k < 3; ++k) h = h + atom.vector_initial(k) * path.t[k];
-      return {h, Constant(atom.reference)};
+      return {h, Polynomial::Constant(atom.reference)};
     }
     case ConstraintKind::kObstacle:
-      return {ObstacleConstraint(atom, path.t, t_reference), Constant(2.0 * atom.required * atom.reference)};
+      return {ObstacleConstraint(atom, path.t, t_reference),
+              Polynomial::Constant(2.0 * atom.required * atom.reference)};
     case ConstraintKind::kDeadZone:
       break;  // refused by PlanSos
   }
@@ -402,10 +402,6 @@ std::optional<Error> SosApplicability(const PlanningScene& scene) {
 }
 
 namespace {
-
-double MillisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 Context MakeContext(const PlanningScene& scene, const std::vector<ConstraintAtom>& atoms, const PlannerOptions& options,
                     Clock::time_point start) {

@@ -83,9 +83,6 @@ class CameraPath {
   // tau) and c(w) (degree 2 sigma + tau).
   std::array<Polynomial, 4> EulerParameterPolynomials() const;
   std::array<Polynomial, 3> TranslationPolynomials() const;
-  // |r(w)|^2 (degree 2 sigma), the positive factor between c(w) and the
-  // camera-frame point.
-  Polynomial EulerParameterNormSquared() const;
   std::array<Polynomial, 3> ScaledPointPolynomials(const Eigen::Vector3d& h_initial) const;
 
  private:

@@ -31,6 +31,9 @@ class Polynomial {
   // Exact: trailing exact zeros are trimmed, at least one coefficient is kept.
   explicit Polynomial(std::vector<double> coefficients);
 
+  // The constant polynomial `value` (exact).
+  static Polynomial Constant(double value) { return Polynomial(std::vector<double>{value}); }
+
   // leading * (w - roots[0]) * ... * (w - roots[m-1]), multiplied out one
   // factor at a time. Exact when every intermediate coefficient is
   // representable (e.g. small integer or dyadic roots); otherwise each factor
@@ -71,11 +74,6 @@ class Polynomial {
   // p'(w). Coefficient k a_{k+1} rounds once; exact when k a_{k+1} is
   // representable (always for k a power of two or small-integer a).
   Polynomial Derivative() const;
-
-  // q(w) = p(offset + scale w), by Horner's rule on polynomials. Exact for
-  // offset = 0 and scale a power of two; otherwise not exact, with rounding of
-  // the order of that of Evaluate(|offset| + |scale|) in each coefficient.
-  Polynomial Compose(double offset, double scale) const;
 
   // Exact.
   Polynomial operator-() const;
