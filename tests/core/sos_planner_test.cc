@@ -480,15 +480,15 @@ TEST(SosPlannerTest, RefusesBadOptions) {
 
 TEST(SosPlannerTest, RefusesNonPinholeAndDeadZoneCameras) {
   const PlanningScene pinhole = GentleScene();
-  for (const auto& [xi, dead_zone] : {std::pair{0.8, 0.0}, std::pair{0.0, 20.0}}) {
+  for (const auto& [move, dead_zone] : {std::pair{0.8, 0.0}, std::pair{0.0, 20.0}}) {
     CameraIntrinsics k = Pinhole();
-    k.xi = xi;
+    k.xi = move;
     k.dead_zone_radius_px = dead_zone;
     PlanningScene scene = pinhole;
     scene.camera = UnifiedCamera(k);
     const Result<Plan> plan = PlanCameraMotion(scene, ImageMargin(5.0), SosOptions(2));
     ASSERT_FALSE(plan.ok());
-    EXPECT_EQ(plan.error().code, ErrorCode::kMethodUnsupported) << xi << " " << dead_zone;
+    EXPECT_EQ(plan.error().code, ErrorCode::kMethodUnsupported) << move << " " << dead_zone;
     EXPECT_EQ(plan.error().field, "/planner/method");
   }
 }

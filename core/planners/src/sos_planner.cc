@@ -27,7 +27,7 @@ using sos_internal::SosConstraint;
 using Clock = SteadyClock;
 
 // ---------------------------------------------------------------------------
-// The path as polynomials: |r(w)|^2, t(w; xi) and every c_i(w; xi).
+// The path as polynomials: |r(w)|^2, t(w; move) and every c_i(w; move).
 
 struct PathPolynomials {
   Polynomial norm_squared;
@@ -39,7 +39,7 @@ Polynomial NormSquared(const std::array<Polynomial, 4>& r) {
   return r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
 }
 
-// How the decision variables enter the translation: t(w; xi) =
+// How the decision variables enter the translation: t(w; move) =
 // t_line(w) + t_scale sum_{i,k} xi_{3(i-1)+k} (w^i - w^tau) e_k, the free
 // coefficients of Chesi (25) measured from the straight line t_line = w t_end.
 struct TranslationModel {
@@ -199,17 +199,17 @@ bool IsSolved(int return_code) {
   return return_code == sos_internal::kCsdpSolved || return_code == sos_internal::kCsdpSolvedReducedAccuracy;
 }
 
-std::vector<double> ExactMargins(const std::vector<SosConstraint>& constraints, const Eigen::VectorXd& xi) {
+std::vector<double> ExactMargins(const std::vector<SosConstraint>& constraints, const Eigen::VectorXd& move) {
   std::vector<double> margins;
-  for (const SosConstraint& c : constraints) margins.push_back(sos_internal::ExactMargin(c, xi));
+  for (const SosConstraint& c : constraints) margins.push_back(sos_internal::ExactMargin(c, move));
   return margins;
 }
 
-// The constraints within kSosActiveSetBand of the smallest exact margin at xi,
+// The constraints within kSosActiveSetBand of the smallest exact margin at move,
 // joined to `previous`.
-std::vector<int> InitialActiveSet(const std::vector<SosConstraint>& constraints, const Eigen::VectorXd& xi,
+std::vector<int> InitialActiveSet(const std::vector<SosConstraint>& constraints, const Eigen::VectorXd& move,
                                   std::vector<int> previous) {
-  const std::vector<double> margins = ExactMargins(constraints, xi);
+  const std::vector<double> margins = ExactMargins(constraints, move);
   const double smallest = margins.empty() ? 0.0 : *std::min_element(margins.begin(), margins.end());
   for (size_t c = 0; c < margins.size(); ++c) {
     if (margins[c] <= smallest + kSosActiveSetBand) previous.push_back(static_cast<int>(c));
@@ -221,7 +221,7 @@ std::vector<int> InitialActiveSet(const std::vector<SosConstraint>& constraints,
 
 struct RoundSolution {
   int return_code = sos_internal::kCsdpSolved;
-  Eigen::VectorXd xi;
+  Eigen::VectorXd move;
   double margin = 0.0;          // the exact margin of the path over every constraint
   double program_margin = 0.0;  // CSDP's optimum on the active set
   std::vector<int> active;
@@ -239,7 +239,7 @@ RoundSolution SolveOnActiveSet(const std::vector<SosConstraint>& constraints, st
         constraints, active, decision_count, {kSosTranslationBound, kSosMarginCap, kSosDeviationWeight}, deadline);
     accounting->Add(solution.return_code, solution.iterations);
     if (!IsSolved(solution.return_code)) return {solution.return_code, {}, 0.0, 0.0, active};
-    const std::vector<double> margins = ExactMargins(constraints, solution.xi);
+    const std::vector<double> margins = ExactMargins(constraints, solution.move);
     std::vector<bool> is_active(constraints.size(), false);
     for (int c : active) is_active[c] = true;
     std::vector<int> violated;
@@ -256,7 +256,7 @@ RoundSolution SolveOnActiveSet(const std::vector<SosConstraint>& constraints, st
     joined.insert(joined.end(), violated.begin(), violated.begin() + join);
     if (joined.size() == active.size()) {
       const double path_margin = margins.empty() ? solution.margin : *std::min_element(margins.begin(), margins.end());
-      return {solution.return_code, solution.xi, path_margin, solution.margin, active};
+      return {solution.return_code, solution.move, path_margin, solution.margin, active};
     }
     std::sort(joined.begin(), joined.end());
     active = std::move(joined);
@@ -278,10 +278,10 @@ struct Context {
   Clock::time_point deadline;
 };
 
-CameraPath PathOf(const Context& context, const Eigen::VectorXd& xi) {
+CameraPath PathOf(const Context& context, const Eigen::VectorXd& move) {
   // A translation held at zero has no variables: x is the (zero) line itself.
   const Eigen::VectorXd x =
-      xi.size() == 0 ? context.x_line : Eigen::VectorXd(context.x_line + context.translation.scale * xi);
+      move.size() == 0 ? context.x_line : Eigen::VectorXd(context.x_line + context.translation.scale * move);
   return CameraPath::FromFreeCoefficients(context.scene.R_initial_desired, context.scene.t_initial_desired, 1,
                                           context.translation.degree, x);
 }
@@ -312,7 +312,7 @@ std::array<Polynomial, 3> StraightLine(const Eigen::Vector3d& t_end) {
 SearchOutcome Search(const Context& context, PlannerObjective objective, Accounting* accounting) {
   SearchOutcome outcome;
   std::array<Polynomial, 3> t_reference = StraightLine(context.scene.t_initial_desired);
-  Eigen::VectorXd xi = Eigen::VectorXd::Zero(context.translation.variable_count);
+  Eigen::VectorXd move = Eigen::VectorXd::Zero(context.translation.variable_count);
   std::vector<int> active;
   // Without obstacles, or with nothing to decide, one round is the answer.
   const bool linearized = HasObstacles(context.atoms) && context.translation.variable_count > 0;
@@ -324,7 +324,7 @@ SearchOutcome Search(const Context& context, PlannerObjective objective, Account
     }
     const std::vector<SosConstraint> constraints =
         BuildSosConstraints(context.atoms, context.scene, context.model, t_reference, context.feature_depth);
-    const RoundSolution round = SolveOnActiveSet(constraints, InitialActiveSet(constraints, xi, active),
+    const RoundSolution round = SolveOnActiveSet(constraints, InitialActiveSet(constraints, move, active),
                                                  context.translation.variable_count, context.deadline, accounting);
     outcome.timed_out = round.return_code == sos_internal::kCsdpStoppedByUser;
     outcome.failed = !outcome.timed_out && !IsSolved(round.return_code);
@@ -334,11 +334,11 @@ SearchOutcome Search(const Context& context, PlannerObjective objective, Account
     if (!outcome.best || round.margin > outcome.best->round.margin) outcome.best = Best{round, t_reference};
     if (!improved) break;
     if (objective == PlannerObjective::kFeasible &&
-        CertifyPath(PathOf(context, round.xi), context.scene, context.atoms).certified)
+        CertifyPath(PathOf(context, round.move), context.scene, context.atoms).certified)
       break;
-    xi = round.xi;
+    move = round.move;
     active = round.active;
-    t_reference = PathOf(context, xi).TranslationPolynomials();
+    t_reference = PathOf(context, move).TranslationPolynomials();
   }
   return outcome;
 }
@@ -440,8 +440,8 @@ Result<Plan> PlanSos(const PlanningScene& scene, const PlanConstraints& constrai
   const SearchOutcome outcome = Search(context, options.objective, &accounting);
   Plan plan;
   plan.method = PlannerMethod::kSos;
-  plan.path = PathOf(context,
-                     outcome.best ? outcome.best->round.xi : Eigen::VectorXd::Zero(context.translation.variable_count));
+  plan.path = PathOf(
+      context, outcome.best ? outcome.best->round.move : Eigen::VectorXd::Zero(context.translation.variable_count));
   bool certificate_complete = false;
   if (outcome.best) {
     SosCertificate sos;

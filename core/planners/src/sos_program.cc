@@ -31,14 +31,14 @@ int DegreeOf(const AffinePolynomial& a) {
   return degree;
 }
 
-Polynomial Evaluate(const AffinePolynomial& a, const Eigen::VectorXd& xi) {
+Polynomial Evaluate(const AffinePolynomial& a, const Eigen::VectorXd& move) {
   Polynomial value = a.constant;
-  for (size_t j = 0; j < a.gradient.size(); ++j) value += xi(j) * a.gradient[j];
+  for (size_t j = 0; j < a.gradient.size(); ++j) value += move(j) * a.gradient[j];
   return value;
 }
 
-double ExactMargin(const SosConstraint& constraint, const Eigen::VectorXd& xi) {
-  return MinimumOfRatio(Evaluate(constraint.h, xi), constraint.weight).value;
+double ExactMargin(const SosConstraint& constraint, const Eigen::VectorXd& move) {
+  return MinimumOfRatio(Evaluate(constraint.h, move), constraint.weight).value;
 }
 
 namespace {
@@ -67,7 +67,7 @@ void AddKernelVariables(const LukacsShape& shape, int block, SdpProblem* sdp) {
     AddGram(element, block, 1.0, &sdp->variable_matrices[AddVariable(sdp, 0.0)]);
 }
 
-// Z = P(h(xi) - m n) + L(alpha): C = -P(h constant), A_xi_j = P(h gradient
+// Z = P(h(move) - m n) + L(alpha): C = -P(h constant), A_move_j = P(h gradient
 // j), A_m = -P(n), A_alpha_l = L_l.
 void AddMarginIdentity(const SosConstraint& constraint, int margin_variable, SdpProblem* sdp) {
   const LukacsShape shape = LukacsShapeOf(constraint.degree());
@@ -79,8 +79,8 @@ void AddMarginIdentity(const SosConstraint& constraint, int margin_variable, Sdp
   AddKernelVariables(shape, block, sdp);
 }
 
-// The diagonal block of the bounds: bound -+ xi_j >= 0, u_j -+ xi_j >= 0,
-// cap - m >= 0. xi_j is variable j, u_j variable first_deviation + j.
+// The diagonal block of the bounds: bound -+ move_j >= 0, u_j -+ move_j >= 0,
+// cap - m >= 0. move_j is variable j, u_j variable first_deviation + j.
 void AddBoundBlock(int decision_count, int margin_variable, int first_deviation, const MarginProgramBounds& bounds,
                    SdpProblem* sdp) {
   const int block = static_cast<int>(sdp->blocks.size());
@@ -89,7 +89,7 @@ void AddBoundBlock(int decision_count, int margin_variable, int first_deviation,
     for (int side = 0; side < 2; ++side) {
       const double sign = side == 0 ? -1.0 : 1.0;
       const int row = 4 * j + 2 * side;
-      sdp->constant.push_back({block, row, row, -bounds.xi_bound});
+      sdp->constant.push_back({block, row, row, -bounds.move_bound});
       sdp->variable_matrices[j].push_back({block, row, row, sign});
       sdp->variable_matrices[j].push_back({block, row + 1, row + 1, sign});
       sdp->variable_matrices[first_deviation + j].push_back({block, row + 1, row + 1, 1.0});
@@ -117,7 +117,7 @@ MarginSolution SolveMarginProgram(const std::vector<SosConstraint>& constraints,
   const SdpSolution solution = SolveWithCsdp(sdp, deadline);
   MarginSolution result{solution.return_code, solution.iterations, Eigen::VectorXd::Zero(decision_count), 0.0};
   if (solution.y.size() == 0) return result;
-  result.xi = solution.y.head(decision_count);
+  result.move = solution.y.head(decision_count);
   result.margin = solution.y(margin_variable);
   return result;
 }
