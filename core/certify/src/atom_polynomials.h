@@ -18,7 +18,9 @@
 //              expanded with sqrt(S)^2 = S;
 //   obstacle   |t - center| >= lambda > 0  iff  |t - center|^2 - lambda^2 >= 0;
 //   workspace  n^T t - offset >= lambda (a polynomial).
-// The image and dead-zone equivalences need D > 0, which a certified depth
+// These are conditions on the real lens: Shen–Chesi's mapping of the image
+// bounds to the virtual plane (30) is exact only at the corner where it is
+// evaluated, so it is not used. The image and dead-zone equivalences need D > 0, which a certified depth
 // c_z > 0 gives for every xi >= 0; the depth one needs |r|^2 > 0
 // (EulerNormSquared, to be proven strictly positive).
 
