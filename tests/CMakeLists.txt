@@ -25,6 +25,9 @@ if(TARGET vsplan_api_tests)
   add_dependencies(vsplan_api_tests vsplan)
 endif()
 
+# The core layering, enforced by the build.
+add_subdirectory(layering)
+
 # The API contract: the real vsplan-server against api/openapi.yaml.
 add_subdirectory(contract)
 

@@ -1,0 +1,2 @@
+// certify links path: its public headers are visible.
+#include "vsplan/core/path/camera_path.h"
