@@ -19,7 +19,7 @@
 #include <string>
 #include <string_view>
 
-#include "remote_plan.h"
+#include "server_client.h"
 #include "show_command.h"
 #include "vsplan/api/error_status.h"
 #include "vsplan/api/estimate_codec.h"
@@ -48,6 +48,8 @@ constexpr std::string_view kUsage =
     "                          estimate, plan and certify in-process (or on the vsplan-server at\n"
     "                          URL); print (or write) the plan with N pose and image samples\n"
     "                          (default 101; the server always sends 101)\n"
+    "  health --server URL     exit 0 when the vsplan-server at URL answers GET /healthz with 200\n"
+    "                          within 2 s (a container health check), else 6\n"
     "  show PLAN.json --svg FILE [--view image|path|both]\n"
     "                          draw a plan (image trajectories, 3D camera path) as SVG;\n"
     "                          \"-\" reads standard input / writes standard output\n"
@@ -171,8 +173,8 @@ int WriteOutput(const std::optional<std::string>& out_path, const nlohmann::json
 // The server's problem codes that mean the plan was computed but not certified.
 int RunRemotePlan(const PlanArguments& arguments, const std::string& request_text) {
   std::string error;
-  const std::optional<vsplan::cli::RemoteAnswer> answer =
-      vsplan::cli::PostPlan(*arguments.server_url, request_text, &error);
+  const std::optional<vsplan::cli::ServerAnswer> answer =
+      vsplan::cli::PostJson(*arguments.server_url, "/v1/plans", request_text, &error);
   if (!answer) return Fail(CliExit::kServerFailed, {{"code", "server_unreachable"}, {"message", error}});
   const nlohmann::json body = nlohmann::json::parse(answer->body, nullptr, false);
   if (!body.is_object()) return Fail(CliExit::kServerFailed, {{"code", "server_error"}});
@@ -181,6 +183,18 @@ int RunRemotePlan(const PlanArguments& arguments, const std::string& request_tex
     return body.contains(key) && body[key].is_string() ? body[key].get<std::string>() : "";
   };
   return Fail(vsplan::api::CliExitOfHttpAnswer(answer->status, text("code"), text("field")), body);
+}
+
+// `vsplan health --server URL`.
+int RunHealth(int argc, char** argv) {
+  if (argc != 4 || std::string(argv[2]) != "--server") return FailUsage("health takes --server URL");
+  std::string error;
+  const std::optional<vsplan::cli::ServerAnswer> answer = vsplan::cli::Get(argv[3], "/healthz", 2.0, &error);
+  if (!answer) return Fail(CliExit::kServerFailed, {{"code", "server_unreachable"}, {"message", error}});
+  if (answer->status != 200)
+    return Fail(CliExit::kServerFailed,
+                {{"code", "unhealthy"}, {"message", "GET /healthz answered " + std::to_string(answer->status)}});
+  return kOk;
 }
 
 int RunPlan(const PlanArguments& arguments) {
@@ -208,6 +222,7 @@ int main(int argc, char** argv) {
     return kOk;
   }
   if (command == "show") return RunShow(argc, argv);
+  if (command == "health") return RunHealth(argc, argv);
   if (command == "plan") {
     const std::optional<PlanArguments> arguments = ParsePlanArguments(argc, argv);
     return arguments ? RunPlan(*arguments) : static_cast<int>(CliExit::kUsageError);

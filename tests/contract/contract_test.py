@@ -498,6 +498,13 @@ class Server:
 
 # ------------------------------------------------------------------ requests
 
+def unused_port():
+    """A loopback port nobody listens on (bound, read, released)."""
+    with socket.socket() as unused:
+        unused.bind(("127.0.0.1", 0))
+        return unused.getsockname()[1]
+
+
 def run_cli(cli, *arguments):
     completed = subprocess.run([cli] + list(arguments), capture_output=True, timeout=300)
     return completed.returncode, completed.stdout, completed.stderr
@@ -784,6 +791,7 @@ class ContractSuite:
             ("GET /metrics is 200 text/plain; version=0.0.4 with the spec's families", self.metrics),
             ("`vsplan plan --server`: the server's plan (exit 0), 3 for scale_required, 5 for infeasible, "
              "6 when no server listens", self.cli_remote),
+            ("`vsplan health --server`: exit 0 against this server, 6 when no server listens", self.cli_health),
         ]
         return steps
 
@@ -945,6 +953,14 @@ class ContractSuite:
     def no_content_type(self, server):
         self.post(server, self.dice(), 415, "unsupported_media_type", content_type=None)
 
+    def cli_health(self, server):
+        server.requests_sent += 1  # the CLI's GET /healthz reaches this server's log
+        status, _, err = run_cli(self.arguments.cli, "health", "--server", "http://%s:%d" % server.base)
+        require(status == 0, "vsplan health exited %d: %r" % (status, err[:300]))
+        status, _, err = run_cli(self.arguments.cli, "health", "--server", "http://127.0.0.1:%d" % unused_port())
+        require(status == 6 and json.loads(err)["code"] == "server_unreachable",
+                "vsplan health on a closed port exited %d: %r" % (status, err[:300]))
+
     def cli_remote(self, server):
         url = "http://%s:%d" % server.base
         body = self.dice()
@@ -966,10 +982,7 @@ class ContractSuite:
         status, _, problem = cli_plan_remote(self.arguments.cli, infeasible, url)
         require(status == 5 and problem and problem["code"] == "infeasible",
                 "--server on an infeasible margin exited %d with %r" % (status, problem))
-        with socket.socket() as unused:  # a port nobody listens on
-            unused.bind(("127.0.0.1", 0))
-            port = unused.getsockname()[1]
-        status, _, problem = cli_plan_remote(self.arguments.cli, body, "http://127.0.0.1:%d" % port)
+        status, _, problem = cli_plan_remote(self.arguments.cli, body, "http://127.0.0.1:%d" % unused_port())
         require(status == 6 and problem and problem["code"] == "server_unreachable",
                 "--server with no server exited %d with %r" % (status, problem))
 
