@@ -10,9 +10,15 @@ packages=(
   build-essential cmake ninja-build pkg-config ccache git ca-certificates
   libeigen3-dev coinor-libipopt-dev libopencv-dev libopencv-contrib-dev
   libcpp-httplib-dev nlohmann-json3-dev cyclonedds-dev cyclonedds-tools libsdp-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
-  clang libclang-rt-14-dev wrk
+  libblas-dev liblapack-dev libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev wrk curl
+  podman runc debootstrap
 )
+# Node.js and npm validate the Kubernetes manifests (tests/k8s): the machine's
+# own when it has them (the base image ships NodeSource's), else Debian's.
+if ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 if [[ "${1:-}" == "--peer" ]]; then
   packages+=(libvisp-dev)
 fi

@@ -31,6 +31,17 @@ add_subdirectory(layering)
 # The API contract: the real vsplan-server against api/openapi.yaml.
 add_subdirectory(contract)
 
+# The container image (deploy/Dockerfile) built with Podman and run: ~12 min
+# and root. In the README's test command (CI); skip it locally with
+# `ctest -LE container`.
+add_test(NAME container COMMAND ${PROJECT_SOURCE_DIR}/tests/container/container_test.sh ${PROJECT_SOURCE_DIR}
+                                $<TARGET_FILE:vsplan>)
+set_tests_properties(container PROPERTIES LABELS container TIMEOUT 3000 RUN_SERIAL TRUE)
+
+# The Kubernetes manifests against the Kubernetes schemas.
+add_test(NAME k8s_manifests COMMAND ${PROJECT_SOURCE_DIR}/tests/k8s/run.sh)
+set_tests_properties(k8s_manifests PROPERTIES LABELS deploy TIMEOUT 300)
+
 if(VSPLAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

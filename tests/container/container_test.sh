@@ -1,0 +1,127 @@
+#!/usr/bin/env bash
+# Builds the vsplan image (deploy/Dockerfile) with rootful Podman and runs it
+# for real: the server container on loopback, a public scenario posted and
+# certified, SIGTERM, a clean exit. Prints the runtime image size (target
+# < 250 MB) and the start-to-ready time.
+#
+#   tests/container/container_test.sh REPO_ROOT VSPLAN_CLI [WORK_DIR]
+#
+# Podman's settings for these machines (runc; explicit nofile and nproc
+# limits; overlay storage under WORK_DIR through CONTAINERS_CONF and
+# CONTAINERS_STORAGE_CONF; no registry, so the base image is made by
+# debootstrap from the configured Debian mirror and imported under the name
+# the FROM line uses; host networking). WORK_DIR (default
+# /var/tmp/vsplan-container) keeps the base rootfs and the layer cache
+# between runs; it must lie outside the repository.
+set -euo pipefail
+root=$(cd "$1" && pwd)
+cli=$2
+work=${3:-/var/tmp/vsplan-container}
+image=localhost/vsplan:test
+container=vsplan-container-test-$$
+
+log() { printf 'container_test: %s\n' "$*"; }
+fail() { log "FAIL: $*"; exit 1; }
+
+setup_podman() {
+  if ! command -v podman >/dev/null || ! command -v runc >/dev/null || ! command -v debootstrap >/dev/null; then
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends podman runc debootstrap >/dev/null
+  fi
+  mkdir -p "$work"
+  printf '[storage]\ndriver = "overlay"\nrunroot = "%s/run"\ngraphroot = "%s/storage"\n' "$work" "$work" \
+    > "$work/storage.conf"
+  local nofile
+  nofile=$(ulimit -Hn)
+  printf '[containers]\ndefault_ulimits = ["nofile=%s:%s", "nproc=32768:32768"]\n[engine]\nruntime = "runc"\n' \
+    "$nofile" "$nofile" > "$work/containers.conf"
+  export CONTAINERS_STORAGE_CONF=$work/storage.conf CONTAINERS_CONF=$work/containers.conf
+}
+
+import_base_image() {
+  if podman image exists localhost/debian:bookworm-slim; then return; fi
+  local mirror
+  mirror=$(awk '/^URIs:/{print $2; exit}' /etc/apt/sources.list.d/debian.sources 2>/dev/null || true)
+  mirror=${mirror:-http://deb.debian.org/debian}
+  if [[ ! -e $work/rootfs/etc/debian_version ]]; then
+    log "debootstrap bookworm from $mirror"
+    debootstrap --variant=minbase bookworm "$work/rootfs" "$mirror" >/dev/null
+  fi
+  slim_rootfs
+  tar -C "$work/rootfs" --exclude='./var/cache/apt/archives/*.deb' --exclude='./var/lib/apt/lists/*' \
+    --exclude='./usr/share/doc/*' --exclude='./usr/share/man/*' --exclude='./usr/share/locale/*' \
+    --exclude='./usr/share/info/*' -c . |
+    podman import --change 'CMD ["/bin/bash"]' - localhost/debian:bookworm-slim >/dev/null
+}
+
+# What Debian's official bookworm-slim image adds to a minbase rootfs: dpkg
+# skips documentation, manuals and translations, and apt keeps no packages.
+slim_rootfs() {
+  cat > "$work/rootfs/etc/dpkg/dpkg.cfg.d/docker" <<'CFG'
+path-exclude /usr/share/doc/*
+path-include /usr/share/doc/*/copyright
+path-exclude /usr/share/man/*
+path-exclude /usr/share/groff/*
+path-exclude /usr/share/info/*
+path-exclude /usr/share/lintian/*
+path-exclude /usr/share/linda/*
+path-exclude /usr/share/locale/*
+CFG
+  cat > "$work/rootfs/etc/apt/apt.conf.d/docker-clean" <<'CFG'
+DPkg::Post-Invoke { "rm -f /var/cache/apt/archives/*.deb /var/cache/apt/archives/partial/*.deb /var/cache/apt/*.bin || true"; };
+APT::Update::Post-Invoke { "rm -f /var/cache/apt/archives/*.deb /var/cache/apt/archives/partial/*.deb /var/cache/apt/*.bin || true"; };
+Dir::Cache::pkgcache "";
+Dir::Cache::srcpkgcache "";
+CFG
+}
+
+build_image() {
+  local start=$SECONDS
+  podman build --format docker --network=host -f "$root/deploy/Dockerfile" -t "$image" "$root" \
+    > "$work/build.log" 2>&1 || { tail -40 "$work/build.log"; fail "podman build"; }
+  log "image built in $((SECONDS - start)) s"
+}
+
+free_port() { python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
+
+run_and_check() {
+  local port size_bytes
+  port=$(free_port)
+  size_bytes=$(podman image inspect --format '{{.Size}}' "$image")
+  log "runtime image size $((size_bytes / 1000000)) MB (target < 250 MB)"
+  (( size_bytes < 250000000 )) || fail "image is $size_bytes bytes"
+  local started=$EPOCHREALTIME
+  podman run -d --name "$container" --network=host -e VSPLAN_HOST=127.0.0.1 -e "VSPLAN_PORT=$port" "$image" \
+    >/dev/null
+  trap 'podman rm -f "$container" >/dev/null 2>&1 || true' EXIT
+  local url=http://127.0.0.1:$port ready=""
+  for _ in $(seq 1 300); do
+    if curl -fsS "$url/readyz" >/dev/null 2>&1; then ready=$EPOCHREALTIME; break; fi
+    sleep 0.05
+  done
+  [[ -n $ready ]] || { podman logs "$container" | tail -20; fail "not ready within 15 s"; }
+  log "start to ready $(python3 -c "print(f'{($ready - $started):.2f}')") s"
+  [[ $(podman inspect --format '{{.Config.User}}' "$container") == 10001 ]] || fail "not running as uid 10001"
+  "$cli" synth "$root/tests/data/scenarios/pinhole-dice-obstacle.json" > "$work/request.json"
+  local status
+  status=$(curl -sS -o "$work/plan.json" -w '%{http_code}' -H 'Content-Type: application/json' \
+    --data-binary @"$work/request.json" "$url/v1/plans")
+  [[ $status == 201 ]] || { head -c 500 "$work/plan.json"; fail "POST /v1/plans answered $status"; }
+  python3 - "$work/plan.json" <<'PY' || fail "the plan is not certified"
+import json, sys
+plan = json.load(open(sys.argv[1]))
+assert plan["certified"] and plan["certificate"]["certified"], plan["certificate"]
+PY
+  log "POST /v1/plans: 201, certified"
+  podman exec "$container" vsplan health --server "$url" || fail "vsplan health inside the container"
+  podman kill --signal TERM "$container" >/dev/null
+  local code
+  code=$(podman wait "$container")
+  [[ $code == 0 ]] || { podman logs "$container" | tail -20; fail "exit status $code after SIGTERM"; }
+  log "SIGTERM: exit status 0"
+}
+
+setup_podman
+import_base_image
+build_image
+run_and_check
+log "PASS"
