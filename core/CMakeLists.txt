@@ -58,20 +58,32 @@ vsplan_core_subsystem(planners
           sos_gram.cc sos_program.cc sos_planner.cc pbvs_planner.cc
   DEPENDS vsplan_core_certify vsplan_core_estimation
   PRIVATE_LIBS vsplan_core_certify_internal vsplan_core_solvers_internal PkgConfig::IPOPT)
+# Control laws on virtual-plane features (interaction matrix, classic IBVS,
+# Shen–Chesi (43), saturation) and the depths of Shen–Chesi (44).
+vsplan_core_subsystem(control
+  SOURCES camera_twist.cc interaction_matrix.cc control_laws.cc feature_depth.cc
+  DEPENDS vsplan_core_path)
 vsplan_core_subsystem(sim
-  SOURCES synthetic_scene.cc
-  DEPENDS vsplan_core_estimation
+  SOURCES synthetic_scene.cc eye_in_hand_simulator.cc
+  DEPENDS vsplan_core_estimation vsplan_core_control
   PRIVATE_LIBS vsplan_core_estimation_internal)
+# Tracking a plan on a robot: the planned features s_p(w) and ds_p/dw, and the
+# per-period controller with its safety states.
+vsplan_core_subsystem(tracking
+  SOURCES tracked_plan.cc planned_features.cc tracking_controller.cc
+  DEPENDS vsplan_core_control vsplan_core_planners)
 
 # What api, service and clients link: every subsystem, public headers only.
 add_library(vsplan_core INTERFACE)
 target_link_libraries(vsplan_core INTERFACE vsplan_core_base vsplan_core_geometry vsplan_core_estimation
-  vsplan_core_path vsplan_core_scene vsplan_core_certify vsplan_core_planners vsplan_core_sim)
+  vsplan_core_path vsplan_core_scene vsplan_core_certify vsplan_core_planners vsplan_core_sim vsplan_core_control
+  vsplan_core_tracking)
 add_library(vsplan::core ALIAS vsplan_core)
 
 # What the tests link: every subsystem with its private headers.
 add_library(vsplan_core_internal INTERFACE)
 target_link_libraries(vsplan_core_internal INTERFACE vsplan_core vsplan_core_geometry_internal
   vsplan_core_estimation_internal vsplan_core_path_internal vsplan_core_scene_internal vsplan_core_certify_internal
-  vsplan_core_solvers_internal vsplan_core_planners_internal vsplan_core_sim_internal)
+  vsplan_core_solvers_internal vsplan_core_planners_internal vsplan_core_sim_internal vsplan_core_control_internal
+  vsplan_core_tracking_internal)
 add_library(vsplan::core_internal ALIAS vsplan_core_internal)

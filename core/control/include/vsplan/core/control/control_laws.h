@@ -1,0 +1,38 @@
+#pragma once
+// Image-based control laws on virtual-plane point features (interaction_matrix.h):
+// the classic IBVS law and the path-tracking law of Shen–Chesi (43). Both use
+// the interaction matrix at the current features with estimated depths
+// (ViSP's vpServo::CURRENT), and return the camera twist before saturation
+// (camera_twist.h). Features are passed as parallel spans: the visible
+// features s, the targets they are regulated to, and their depths.
+//
+// Thread-safety: pure functions.
+
+#include <Eigen/Core>
+#include <span>
+
+#include "vsplan/core/control/camera_twist.h"
+
+namespace vsplan {
+
+// Classic IBVS (Chaumette & Hutchinson 2006, (3)–(5)):
+//   v = -lambda L^+ (s - s*).
+// Preconditions (checked): equal sizes; lambda >= 0.
+CameraTwist IbvsTwist(std::span<const Eigen::Vector2d> current, std::span<const Eigen::Vector2d> desired,
+                      std::span<const double> depths, double lambda);
+
+// Shen–Chesi (43): tracking of the planned features s_p(w) with feed-forward,
+//   T_c = -lambda2 L^+ (s - s_p(w)) + lambda1 e^(-lambda1 t) L^+ ds_p/dw,
+// where lambda1 e^(-lambda1 t) = dw/dt under the time law w = 1 - e^(-lambda1 t)
+// of Shen–Chesi (42) (PathRate below). Both terms share L^+, so it is applied
+// once to -lambda2 (s - s_p) + (dw/dt) ds_p/dw.
+// Preconditions (checked): equal sizes; lambda2 >= 0.
+CameraTwist TrackingTwist(std::span<const Eigen::Vector2d> current, std::span<const Eigen::Vector2d> planned,
+                          std::span<const Eigen::Vector2d> planned_derivative_dw, std::span<const double> depths,
+                          double path_rate_per_s, double lambda2);
+
+// dw/dt = lambda1 e^(-lambda1 t) = lambda1 (1 - w) under Shen–Chesi (42),
+// written with w so that it stays consistent with a w that was sent (1/s).
+inline double PathRate(double lambda1_per_s, double w) { return lambda1_per_s * (1.0 - w); }
+
+}  // namespace vsplan

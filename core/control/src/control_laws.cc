@@ -1,0 +1,48 @@
+#include "vsplan/core/control/control_laws.h"
+
+#include <vector>
+
+#include "vsplan/core/base/result.h"
+#include "vsplan/core/control/interaction_matrix.h"
+
+namespace vsplan {
+
+namespace {
+
+// Few features: the right-hand sides live on the stack up to this count.
+constexpr std::size_t kInlineFeatures = 64;
+
+template <class Fill>
+CameraTwist ApplyPseudoInverse(std::span<const Eigen::Vector2d> current, std::span<const double> depths, Fill fill) {
+  const std::size_t n = current.size();
+  Eigen::Vector2d inline_rhs[kInlineFeatures];
+  std::vector<Eigen::Vector2d> heap_rhs;
+  Eigen::Vector2d* rhs = inline_rhs;
+  if (n > kInlineFeatures) {
+    heap_rhs.resize(n);
+    rhs = heap_rhs.data();
+  }
+  for (std::size_t j = 0; j < n; ++j) rhs[j] = fill(j);
+  return CameraTwist::FromStacked(SolveInteraction(current, depths, std::span<const Eigen::Vector2d>(rhs, n)));
+}
+
+}  // namespace
+
+CameraTwist IbvsTwist(std::span<const Eigen::Vector2d> current, std::span<const Eigen::Vector2d> desired,
+                      std::span<const double> depths, double lambda) {
+  VSPLAN_CHECK(current.size() == desired.size() && current.size() == depths.size() && lambda >= 0.0);
+  return ApplyPseudoInverse(current, depths,
+                            [&](std::size_t j) -> Eigen::Vector2d { return -lambda * (current[j] - desired[j]); });
+}
+
+CameraTwist TrackingTwist(std::span<const Eigen::Vector2d> current, std::span<const Eigen::Vector2d> planned,
+                          std::span<const Eigen::Vector2d> planned_derivative_dw, std::span<const double> depths,
+                          double path_rate_per_s, double lambda2) {
+  VSPLAN_CHECK(current.size() == planned.size() && current.size() == planned_derivative_dw.size() &&
+               current.size() == depths.size() && lambda2 >= 0.0);
+  return ApplyPseudoInverse(current, depths, [&](std::size_t j) -> Eigen::Vector2d {
+    return -lambda2 * (current[j] - planned[j]) + path_rate_per_s * planned_derivative_dw[j];
+  });
+}
+
+}  // namespace vsplan

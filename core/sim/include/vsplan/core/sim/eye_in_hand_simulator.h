@@ -1,0 +1,81 @@
+#pragma once
+// A simulated eye-in-hand camera: a free-flying camera (ViSP's
+// vpSimulatorCamera) moved by camera twists, seeing a scene's true points
+// through the true camera with seeded pixel noise.
+//
+// Kinematics: a twist (v, omega) in the camera frame (camera_twist.h) held
+// for a duration tau moves the true pose T_initial_camera by the exact
+// exponential map of SE(3),
+//   R <- R exp(tau [omega]x),   t <- t + R G(omega, tau) v,
+// with G the integrated rotation of sampled_motion.h (the closed form of
+// int_0^tau exp(s [omega]x) ds). ViSP's vpExponentialMap::direct is the same
+// map; no Euler step, so the simulated pose is exact for piecewise-constant
+// commands.
+//
+// Observation: a point is measured when it is projectable by the true camera,
+// its true pixel lies in the image ([-0.5, width - 0.5] x [-0.5, height -
+// 0.5], pixel centres at integers, camera.h) and outside the dead zone;
+// the measured pixel is the true one plus noise (uniform on +-magnitude or
+// Gaussian with sigma = magnitude, u then v, point by point, from one seeded
+// engine). Unmeasured points are nullopt.
+//
+// Frames and units: the initial camera frame is the reference (scenario
+// files); points and t in metres.
+//
+// Thread-safety: an instance is not thread-safe; distinct instances are.
+
+#include <Eigen/Core>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "vsplan/core/control/camera_twist.h"
+#include "vsplan/core/geometry/camera.h"
+#include "vsplan/core/path/sampled_motion.h"
+#include "vsplan/core/sim/synthetic_scene.h"
+
+namespace vsplan {
+
+struct CameraView {
+  double time_s = 0.0;                                 // simulated time of the exposure
+  std::vector<std::optional<Eigen::Vector2d>> pixels;  // one per scene point, px; nullopt = not measured
+};
+
+class EyeInHandSimulator {
+ public:
+  // Preconditions (checked): camera_true valid; noise magnitude finite, >= 0.
+  EyeInHandSimulator(const CameraIntrinsics& camera_true, std::vector<Eigen::Vector3d> points_initial_m,
+                     const PixelNoise& noise, const MotionPose& start = {});
+
+  const MotionPose& pose() const { return pose_; }  // T_initial_camera, metres
+  double time_s() const { return time_s_; }
+  const UnifiedCamera& camera() const { return camera_; }
+  const std::vector<Eigen::Vector3d>& points_initial_m() const { return points_initial_m_; }
+
+  // The true camera-frame point j at the current pose (metres).
+  Eigen::Vector3d PointInCamera(std::size_t j) const;
+  // The noiseless pixel of point j, nullopt when not projectable.
+  std::optional<Eigen::Vector2d> TruePixel(std::size_t j) const;
+
+  // An exposure now: draws fresh noise for every measured point.
+  CameraView Observe();
+
+  // Holds the twist for duration_s (>= 0), advancing pose and time.
+  void Apply(const CameraTwist& twist_camera, double duration_s);
+
+ private:
+  bool Measurable(const Eigen::Vector2d& true_pixel) const;
+  Eigen::Vector2d Noisy(const Eigen::Vector2d& pixel);
+
+  UnifiedCamera camera_;
+  std::vector<Eigen::Vector3d> points_initial_m_;
+  PixelNoise noise_;
+  std::mt19937_64 engine_;
+  MotionPose pose_;
+  double time_s_ = 0.0;
+};
+
+// The exact SE(3) exponential step above: T exp(tau (v, omega)).
+MotionPose MoveByTwist(const MotionPose& pose, const CameraTwist& twist_camera, double duration_s);
+
+}  // namespace vsplan

@@ -1,0 +1,147 @@
+#pragma once
+// One execution of a plan on a robot, one control period at a time: the body
+// of vsplan-robot's loop, without I/O (the robot adapter, DDS and the clock
+// are the caller's).
+//
+// Each Step takes the measured pixels of the current view and the reference
+// clock of this instant (or nothing when no fresh reference arrived within
+// the watchdog deadline), and returns the saturated camera twist to send and
+// the robot state:
+//
+//   idle          no reference yet; zero twist
+//   tracking      the law runs
+//   converged     the final reference is reached: the windowed mean pixel
+//                 error of the tracked features is within convergence_px;
+//                 zero twist from then on
+//   aborted       Abort() was called; zero twist from the next step on
+//   watchdog      tracking, and no fresh reference: zero twist from then on
+//   lost_features fewer than min_features planned features usable; zero
+//                 twist from then on
+//
+// Every state but idle and tracking is final for the execution (a new
+// execution is a new controller).
+//
+// Laws (control_laws.h) on virtual-plane features:
+//   tracking  Shen–Chesi (43) towards s_p(w) with the feed-forward
+//             lambda1 (1 - w) ds_p/dw (dw/dt of (42)); on the final reference
+//             w = 1 and no feed-forward;
+//   ibvs      the classic law -lambda2 L^+ (s - s_p(1)), straight to the
+//             desired features whatever w says.
+//
+// Depths (Shen–Chesi (44), feature_depth.h): the current camera pose is
+// refined from the current view on the plan's structure h_j (PnP by
+// Gauss–Newton, warm-started from the previous step's pose), and the planned
+// pose at w is used instead when that is not possible (fewer than 3 usable
+// features, 2 on a pure rotation; a diverged refinement, residual above
+// max_pose_residual): the current view follows the robot when it drifts off
+// the plan, the planned pose is only the plan's belief.
+//
+// Thread-safety: an instance is not thread-safe.
+
+#include <Eigen/Core>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "vsplan/core/control/camera_twist.h"
+#include "vsplan/core/path/sampled_motion.h"
+#include "vsplan/core/tracking/planned_features.h"
+#include "vsplan/core/tracking/tracked_plan.h"
+
+namespace vsplan {
+
+enum class RobotState { kIdle, kTracking, kConverged, kAborted, kWatchdog, kLostFeatures };
+// "idle", "tracking", "converged", "aborted", "watchdog", "lost_features".
+std::string_view RobotStateName(RobotState state);
+bool IsFinalState(RobotState state);
+
+enum class ControlLaw { kTracking, kIbvs };
+std::string_view ControlLawName(ControlLaw law);  // "tracking", "ibvs"
+std::optional<ControlLaw> ParseControlLaw(std::string_view name);
+
+enum class DepthSource { kCurrentView, kPlannedPose };
+std::string_view DepthSourceName(DepthSource source);  // "current_view", "planned_pose"
+
+// The reference of one instant (the DDS TrackingReference): time since the
+// start, the path parameter (Shen–Chesi (42) w = 1 - e^(-lambda1 t) when the
+// service follows it), the gains and whether this is the final reference.
+struct ReferenceClock {
+  double t_s = 0.0;
+  double w = 0.0;
+  double lambda1_per_s = 0.5;
+  double lambda2_per_s = 1.0;
+  bool final = false;
+};
+
+struct ControllerOptions {
+  ControlLaw law = ControlLaw::kTracking;
+  TwistLimits limits;
+  int min_features = 4;             // fewer usable planned features: lost_features
+  double convergence_px = 0.5;      // RMS over features of the windowed mean pixel error
+  int convergence_window = 25;      // control steps on the final reference
+  double max_pose_residual = 0.05;  // virtual-plane RMS accepted from the pose refinement
+};
+
+struct ControlStep {
+  RobotState state = RobotState::kIdle;
+  CameraTwist twist;          // saturated; zero unless tracking
+  double w = 0.0;             // the path parameter tracked (1 on the final reference and for ibvs)
+  double t_s = 0.0;           // the reference's time
+  int usable_features = 0;    // measured, liftable and planned at w
+  double error_norm = 0.0;    // |s - s_p|, stacked virtual-plane vector (dimensionless)
+  double error_rms_px = 0.0;  // RMS over usable features of |pixel - planned pixel|
+  double saturation = 1.0;    // the factor applied by SaturateTwist
+  DepthSource depth_source = DepthSource::kPlannedPose;
+  MotionPose pose_estimate;  // T_initial_camera the depths were taken at (plan units)
+};
+
+class TrackingController {
+ public:
+  // Preconditions (checked): ValidateTrackedPlan(plan) passes; options
+  // min_features >= 1, convergence_window >= 1, limits > 0.
+  TrackingController(TrackedPlan plan, const ControllerOptions& options);
+
+  // `measured` is indexed by correspondence index (TrackedPlan::scene
+  // .correspondence_index); an index beyond its size is not measured.
+  ControlStep Step(std::span<const std::optional<Eigen::Vector2d>> measured,
+                   const std::optional<ReferenceClock>& reference);
+
+  // Zero twist from the next Step on, state aborted (unless converged).
+  void Abort();
+
+  RobotState state() const { return state_; }
+  const TrackedPlan& plan() const { return plan_; }
+
+ private:
+  struct Usable {
+    std::vector<int> feature;                 // plan feature index
+    std::vector<Eigen::Vector2d> current;     // s, virtual plane
+    std::vector<Eigen::Vector2d> planned;     // s_p(w)
+    std::vector<Eigen::Vector2d> derivative;  // ds_p/dw
+    std::vector<Eigen::Vector3d> points;      // h_j
+    std::vector<double> depths;               // z_j, metres
+    void Clear();
+  };
+
+  void CollectUsable(std::span<const std::optional<Eigen::Vector2d>> measured, const PlannedFeatures& planned,
+                     ControlStep* step);
+  void EstimateDepths(const PlannedFeatures& planned, ControlStep* step);
+  bool ConvergedAfter(std::span<const std::optional<Eigen::Vector2d>> measured, const PlannedFeatures& planned);
+
+  TrackedPlan plan_;
+  ControllerOptions options_;
+  RobotState state_ = RobotState::kIdle;
+  bool abort_requested_ = false;
+  PlannedFeatures planned_;
+  PlannedFeatures desired_;  // s_p(1), for ibvs and the final reference
+  MotionPose pose_estimate_;
+  Usable usable_;
+  // Convergence window: a ring of the last convergence_window steps' pixel
+  // errors, one per plan feature (nullopt where it was not usable).
+  std::vector<std::vector<std::optional<Eigen::Vector2d>>> window_;
+  int window_next_ = 0;
+  int window_filled_ = 0;
+};
+
+}  // namespace vsplan

@@ -1,0 +1,62 @@
+#include "vsplan/core/tracking/tracked_plan.h"
+
+#include <cmath>
+#include <string>
+
+#include "vsplan/core/base/result.h"
+
+namespace vsplan {
+
+namespace {
+
+template <class Vectors>
+bool AllFinite(const Vectors& vectors) {
+  for (const auto& v : vectors)
+    if (!v.allFinite()) return false;
+  return true;
+}
+
+std::optional<std::string> ValidateMotion(const SampledMotion& motion) {
+  const std::size_t steps = motion.angular_velocity_camera_radps.size();
+  if (steps == 0 || !(motion.sample_period_s > 0.0) || !std::isfinite(motion.sample_period_s))
+    return "the sampled motion needs at least one step and a positive sample period";
+  if (motion.linear_velocity_initial_mps.size() != steps || motion.R_initial_camera.size() != steps + 1 ||
+      motion.t_initial_camera.size() != steps + 1)
+    return "the sampled motion's pose and velocity counts do not match";
+  if (!AllFinite(motion.R_initial_camera) || !AllFinite(motion.t_initial_camera) ||
+      !AllFinite(motion.linear_velocity_initial_mps) || !AllFinite(motion.angular_velocity_camera_radps))
+    return "the sampled motion has a non-finite number";
+  return std::nullopt;
+}
+
+}  // namespace
+
+TrackedPlan MakeTrackedPlan(const Plan& plan, const PlanningScene& scene, double metres_per_unit) {
+  VSPLAN_CHECK(plan.path.has_value() != plan.motion.has_value());
+  VSPLAN_CHECK(metres_per_unit > 0.0);
+  return TrackedPlan{plan.path, plan.motion, scene, metres_per_unit};
+}
+
+std::optional<std::string> ValidateTrackedPlan(const TrackedPlan& plan) {
+  if (plan.path.has_value() == plan.motion.has_value()) return "a plan has exactly one of a path and a motion";
+  if (!(plan.metres_per_unit > 0.0) || !std::isfinite(plan.metres_per_unit))
+    return "metres_per_unit must be finite and > 0";
+  const PlanningScene& s = plan.scene;
+  const std::size_t n = s.points_initial.size();
+  if (n == 0) return "the plan has no features";
+  if (s.pixel_correction_initial.size() != n || s.pixel_correction_desired.size() != n ||
+      s.correspondence_index.size() != n)
+    return "the per-feature points, corrections and indices differ in number";
+  if (!AllFinite(s.points_initial) || !AllFinite(s.pixel_correction_initial) || !AllFinite(s.pixel_correction_desired))
+    return "a feature has a non-finite number";
+  for (const int index : s.correspondence_index)
+    if (index < 0) return "a correspondence index is negative";
+  if (plan.path) {
+    if (!AllFinite(plan.path->rotation_coefficients()) || !AllFinite(plan.path->translation_coefficients()))
+      return "the path has a non-finite coefficient";
+    return std::nullopt;
+  }
+  return ValidateMotion(*plan.motion);
+}
+
+}  // namespace vsplan

@@ -1,0 +1,184 @@
+#include "vsplan/core/tracking/tracking_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "vsplan/core/base/result.h"
+#include "vsplan/core/control/control_laws.h"
+#include "vsplan/core/control/feature_depth.h"
+
+namespace vsplan {
+
+std::string_view RobotStateName(RobotState state) {
+  switch (state) {
+    case RobotState::kIdle:
+      return "idle";
+    case RobotState::kTracking:
+      return "tracking";
+    case RobotState::kConverged:
+      return "converged";
+    case RobotState::kAborted:
+      return "aborted";
+    case RobotState::kWatchdog:
+      return "watchdog";
+    case RobotState::kLostFeatures:
+      return "lost_features";
+  }
+  return "unknown";
+}
+
+bool IsFinalState(RobotState state) { return state != RobotState::kIdle && state != RobotState::kTracking; }
+
+std::string_view ControlLawName(ControlLaw law) { return law == ControlLaw::kIbvs ? "ibvs" : "tracking"; }
+
+std::optional<ControlLaw> ParseControlLaw(std::string_view name) {
+  if (name == "tracking") return ControlLaw::kTracking;
+  if (name == "ibvs") return ControlLaw::kIbvs;
+  return std::nullopt;
+}
+
+std::string_view DepthSourceName(DepthSource source) {
+  return source == DepthSource::kCurrentView ? "current_view" : "planned_pose";
+}
+
+void TrackingController::Usable::Clear() {
+  feature.clear();
+  current.clear();
+  planned.clear();
+  derivative.clear();
+  points.clear();
+  depths.clear();
+}
+
+TrackingController::TrackingController(TrackedPlan plan, const ControllerOptions& options)
+    : plan_(std::move(plan)), options_(options) {
+  VSPLAN_CHECK(!ValidateTrackedPlan(plan_).has_value());
+  VSPLAN_CHECK(options_.min_features >= 1 && options_.convergence_window >= 1);
+  VSPLAN_CHECK(options_.limits.max_linear_mps > 0.0 && options_.limits.max_angular_radps > 0.0);
+  EvaluatePlannedFeatures(plan_, 1.0, &desired_);
+  pose_estimate_ = PlannedPoseAndRate(plan_, 0.0).pose;
+  window_.assign(options_.convergence_window, {});
+}
+
+void TrackingController::Abort() { abort_requested_ = true; }
+
+void TrackingController::CollectUsable(std::span<const std::optional<Eigen::Vector2d>> measured,
+                                       const PlannedFeatures& planned, ControlStep* step) {
+  usable_.Clear();
+  double squared_px = 0.0, squared_virtual = 0.0;
+  const PlanningScene& scene = plan_.scene;
+  for (int j = 0; j < static_cast<int>(planned.features.size()); ++j) {
+    const std::size_t index = static_cast<std::size_t>(scene.correspondence_index[j]);
+    const PlannedFeature& target = planned.features[j];
+    if (index >= measured.size() || !measured[index] || !target.virtual_point) continue;
+    const std::optional<Eigen::Vector2d> lifted = scene.camera.LiftToVirtualPlane(*measured[index]);
+    if (!lifted) continue;
+    usable_.feature.push_back(j);
+    usable_.current.push_back(*lifted);
+    usable_.planned.push_back(*target.virtual_point);
+    usable_.derivative.push_back(target.virtual_derivative_dw);
+    usable_.points.push_back(scene.points_initial[j]);
+    squared_px += (*measured[index] - *target.pixel).squaredNorm();
+    squared_virtual += (*lifted - *target.virtual_point).squaredNorm();
+  }
+  const int n = static_cast<int>(usable_.feature.size());
+  step->usable_features = n;
+  step->error_norm = std::sqrt(squared_virtual);
+  step->error_rms_px = n > 0 ? std::sqrt(squared_px / n) : 0.0;
+}
+
+void TrackingController::EstimateDepths(const PlannedFeatures& planned, ControlStep* step) {
+  PoseRefinementOptions refinement_options;
+  refinement_options.estimate_translation = !plan_.scene.bearing_only;
+  const std::optional<PoseRefinement> refined =
+      RefineCameraPose(usable_.points, usable_.current, pose_estimate_, refinement_options);
+  if (refined && refined->rms_residual <= options_.max_pose_residual) {
+    pose_estimate_ = refined->pose;
+    step->depth_source = DepthSource::kCurrentView;
+  } else {
+    pose_estimate_ = planned.pose;
+    step->depth_source = DepthSource::kPlannedPose;
+  }
+  step->pose_estimate = pose_estimate_;
+  usable_.depths.resize(usable_.points.size());
+  for (std::size_t k = 0; k < usable_.points.size(); ++k) {
+    double depth = FeatureDepth(pose_estimate_, usable_.points[k], plan_.metres_per_unit);
+    // A point the refined pose puts behind the camera is seen in front: fall
+    // back to its planned depth.
+    if (!(depth > 0.0)) depth = FeatureDepth(planned.pose, usable_.points[k], plan_.metres_per_unit);
+    usable_.depths[k] = depth;
+  }
+}
+
+bool TrackingController::ConvergedAfter(std::span<const std::optional<Eigen::Vector2d>> measured,
+                                        const PlannedFeatures& planned) {
+  std::vector<std::optional<Eigen::Vector2d>>& slot = window_[window_next_];
+  slot.assign(planned.features.size(), std::nullopt);
+  for (const int j : usable_.feature) {
+    const std::size_t index = static_cast<std::size_t>(plan_.scene.correspondence_index[j]);
+    slot[j] = *measured[index] - *planned.features[j].pixel;
+  }
+  window_next_ = (window_next_ + 1) % options_.convergence_window;
+  window_filled_ = std::min(window_filled_ + 1, options_.convergence_window);
+  if (window_filled_ < options_.convergence_window) return false;
+  double squared = 0.0;
+  int features = 0;
+  for (std::size_t j = 0; j < planned.features.size(); ++j) {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    int count = 0;
+    for (const auto& errors : window_) {
+      if (!errors[j]) continue;
+      sum += *errors[j];
+      ++count;
+    }
+    if (count == 0) continue;
+    squared += (sum / count).squaredNorm();
+    ++features;
+  }
+  return features > 0 && std::sqrt(squared / features) <= options_.convergence_px;
+}
+
+ControlStep TrackingController::Step(std::span<const std::optional<Eigen::Vector2d>> measured,
+                                     const std::optional<ReferenceClock>& reference) {
+  if (abort_requested_ && state_ != RobotState::kConverged) state_ = RobotState::kAborted;
+  if (state_ == RobotState::kTracking && !reference) state_ = RobotState::kWatchdog;
+  if (state_ == RobotState::kIdle && reference) state_ = RobotState::kTracking;
+
+  ControlStep step;
+  const bool to_desired = options_.law == ControlLaw::kIbvs || (reference && reference->final);
+  step.w = to_desired ? 1.0 : (reference ? std::clamp(reference->w, 0.0, 1.0) : planned_.w);
+  step.t_s = reference ? reference->t_s : 0.0;
+  const PlannedFeatures* planned = &desired_;
+  if (!to_desired) {
+    EvaluatePlannedFeatures(plan_, step.w, &planned_);
+    planned = &planned_;
+  }
+  CollectUsable(measured, *planned, &step);
+  const int needed = std::min(options_.min_features, static_cast<int>(plan_.scene.points_initial.size()));
+  if (state_ == RobotState::kTracking && step.usable_features < needed) state_ = RobotState::kLostFeatures;
+  step.pose_estimate = pose_estimate_;
+  if (state_ != RobotState::kTracking) {
+    step.state = state_;
+    return step;
+  }
+
+  EstimateDepths(*planned, &step);
+  CameraTwist twist;
+  if (to_desired) {
+    twist = IbvsTwist(usable_.current, usable_.planned, usable_.depths, reference->lambda2_per_s);
+  } else {
+    twist = TrackingTwist(usable_.current, usable_.planned, usable_.derivative, usable_.depths,
+                          PathRate(reference->lambda1_per_s, step.w), reference->lambda2_per_s);
+  }
+  step.saturation = SaturationFactor(twist, options_.limits);
+  step.twist = SaturateTwist(twist, options_.limits);
+  if (to_desired && ConvergedAfter(measured, *planned)) {
+    state_ = RobotState::kConverged;
+    step.twist = CameraTwist{};
+  }
+  step.state = state_;
+  return step;
+}
+
+}  // namespace vsplan

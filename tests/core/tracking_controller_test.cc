@@ -1,0 +1,150 @@
+// The tracking controller in closed loop with the eye-in-hand simulator on a
+// scene known exactly, and its safety states.
+
+#include "vsplan/core/tracking/tracking_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "tracking_test_support.h"
+#include "vsplan/core/sim/eye_in_hand_simulator.h"
+#include "vsplan/core/sim/synthetic_scene.h"
+
+namespace vsplan {
+namespace {
+
+using testing_support::BentPathPlan;
+using testing_support::FisheyeCamera;
+using testing_support::PinholeCamera;
+
+constexpr double kPeriodS = 0.01;
+
+struct LoopResult {
+  RobotState state = RobotState::kIdle;
+  int steps = 0;
+  double max_translation_deviation_m = 0.0;  // |t_true - t_planned(w)| over the run
+  double max_rotation_deviation_deg = 0.0;
+  MotionPose final_pose;
+  int current_view_steps = 0;
+};
+
+// The service's clock of Shen–Chesi (42), final once 1 - w < 1e-3.
+ReferenceClock Clock(int k, double lambda1, double lambda2) {
+  const double t = k * kPeriodS;
+  const double w = 1.0 - std::exp(-lambda1 * t);
+  return ReferenceClock{t, w, lambda1, lambda2, 1.0 - w < 1e-3};
+}
+
+LoopResult RunLoop(const TrackedPlan& plan, const ControllerOptions& options, int max_steps) {
+  EyeInHandSimulator sim(plan.scene.camera.intrinsics(), plan.scene.points_initial, PixelNoise{});
+  TrackingController controller(plan, options);
+  LoopResult result;
+  for (int k = 0; k < max_steps; ++k) {
+    const CameraView view = sim.Observe();
+    const ControlStep step = controller.Step(view.pixels, Clock(k, 1.0, 3.0));
+    result.steps = k + 1;
+    result.state = step.state;
+    if (step.depth_source == DepthSource::kCurrentView) ++result.current_view_steps;
+    const PlannedPoseRate planned = PlannedPoseAndRate(plan, step.w);
+    result.max_translation_deviation_m = std::max(result.max_translation_deviation_m,
+                                                  (sim.pose().t_initial_camera - planned.pose.t_initial_camera).norm());
+    result.max_rotation_deviation_deg =
+        std::max(result.max_rotation_deviation_deg,
+                 RotationErrorDeg(sim.pose().R_initial_camera, planned.pose.R_initial_camera));
+    if (IsFinalState(step.state)) break;
+    sim.Apply(step.twist, kPeriodS);
+  }
+  result.final_pose = sim.pose();
+  return result;
+}
+
+TEST(TrackingControllerTest, FollowsThePlannedPathAndConverges) {
+  for (const CameraIntrinsics& camera : {PinholeCamera(), FisheyeCamera()}) {
+    const TrackedPlan plan = BentPathPlan(camera);
+    const LoopResult run = RunLoop(plan, ControllerOptions{}, 3000);
+    EXPECT_EQ(run.state, RobotState::kConverged);
+    // The feed-forward carries the camera along the path: the feedback only
+    // corrects the zero-order hold of each 10 ms period.
+    EXPECT_LT(run.max_translation_deviation_m, 1e-3);
+    EXPECT_LT(run.max_rotation_deviation_deg, 0.1);
+    EXPECT_LT((run.final_pose.t_initial_camera - plan.scene.t_initial_desired).norm(), 1e-3);
+    EXPECT_LT(RotationErrorDeg(run.final_pose.R_initial_camera, plan.scene.R_initial_desired), 0.05);
+    // Nine points in view throughout: the depths come from the current view.
+    EXPECT_EQ(run.current_view_steps, run.steps);
+  }
+}
+
+TEST(TrackingControllerTest, IbvsGoesStraightToTheDesiredFeatures) {
+  ControllerOptions options;
+  options.law = ControlLaw::kIbvs;
+  const TrackedPlan plan = BentPathPlan(PinholeCamera());
+  const LoopResult run = RunLoop(plan, options, 3000);
+  EXPECT_EQ(run.state, RobotState::kConverged);
+  EXPECT_LT((run.final_pose.t_initial_camera - plan.scene.t_initial_desired).norm(), 1e-3);
+}
+
+std::vector<std::optional<Eigen::Vector2d>> InitialView(const TrackedPlan& plan) {
+  EyeInHandSimulator sim(plan.scene.camera.intrinsics(), plan.scene.points_initial, PixelNoise{});
+  return sim.Observe().pixels;
+}
+
+TEST(TrackingControllerTest, IdleUntilAReferenceThenWatchdogWhenReferencesStop) {
+  const TrackedPlan plan = BentPathPlan(PinholeCamera());
+  const auto view = InitialView(plan);
+  TrackingController controller(plan, ControllerOptions{});
+  ControlStep step = controller.Step(view, std::nullopt);
+  EXPECT_EQ(step.state, RobotState::kIdle);
+  EXPECT_TRUE(step.twist.IsZero());
+  step = controller.Step(view, Clock(1, 1.0, 3.0));
+  EXPECT_EQ(step.state, RobotState::kTracking);
+  EXPECT_FALSE(step.twist.IsZero());  // the feed-forward moves it at once
+  step = controller.Step(view, std::nullopt);
+  EXPECT_EQ(step.state, RobotState::kWatchdog);
+  EXPECT_TRUE(step.twist.IsZero());
+  // Latched: fresh references do not restart a tripped execution.
+  step = controller.Step(view, Clock(3, 1.0, 3.0));
+  EXPECT_EQ(step.state, RobotState::kWatchdog);
+  EXPECT_TRUE(step.twist.IsZero());
+}
+
+TEST(TrackingControllerTest, AbortStopsAtTheNextStep) {
+  const TrackedPlan plan = BentPathPlan(PinholeCamera());
+  const auto view = InitialView(plan);
+  TrackingController controller(plan, ControllerOptions{});
+  EXPECT_EQ(controller.Step(view, Clock(1, 1.0, 3.0)).state, RobotState::kTracking);
+  controller.Abort();
+  const ControlStep step = controller.Step(view, Clock(2, 1.0, 3.0));
+  EXPECT_EQ(step.state, RobotState::kAborted);
+  EXPECT_TRUE(step.twist.IsZero());
+}
+
+TEST(TrackingControllerTest, LostFeaturesBelowTheThreshold) {
+  const TrackedPlan plan = BentPathPlan(PinholeCamera());
+  auto view = InitialView(plan);
+  for (std::size_t j = 3; j < view.size(); ++j) view[j].reset();  // 3 of 9 left
+  TrackingController controller(plan, ControllerOptions{});
+  const ControlStep step = controller.Step(view, Clock(1, 1.0, 3.0));
+  EXPECT_EQ(step.state, RobotState::kLostFeatures);
+  EXPECT_EQ(step.usable_features, 3);
+  EXPECT_TRUE(step.twist.IsZero());
+}
+
+TEST(TrackingControllerTest, PlannedPoseGivesTheDepthsWhenTheViewCannot) {
+  const TrackedPlan plan = BentPathPlan(PinholeCamera());
+  auto view = InitialView(plan);
+  for (std::size_t j = 2; j < view.size(); ++j) view[j].reset();  // 2 points: no PnP
+  ControllerOptions options;
+  options.min_features = 2;
+  TrackingController controller(plan, options);
+  const ControlStep step = controller.Step(view, Clock(1, 1.0, 3.0));
+  EXPECT_EQ(step.state, RobotState::kTracking);
+  EXPECT_EQ(step.depth_source, DepthSource::kPlannedPose);
+  // With all nine the current view gives them.
+  TrackingController full(plan, ControllerOptions{});
+  EXPECT_EQ(full.Step(InitialView(plan), Clock(1, 1.0, 3.0)).depth_source, DepthSource::kCurrentView);
+}
+
+}  // namespace
+}  // namespace vsplan
