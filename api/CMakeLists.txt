@@ -16,3 +16,8 @@ add_library(vsplan_api
 add_library(vsplan::api ALIAS vsplan_api)
 target_include_directories(vsplan_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vsplan_api PUBLIC vsplan::core nlohmann_json::nlohmann_json PRIVATE vsplan_warnings)
+
+# The DDS contract with the robots (Cyclone DDS); not part of the fuzz build.
+if(NOT VSPLAN_FUZZ)
+  add_subdirectory(dds)
+endif()

@@ -1,2 +1,4 @@
 add_executable(vsplan cli/main.cc cli/remote_plan.cc cli/show_command.cc)
 target_link_libraries(vsplan PRIVATE vsplan::api vsplan::core PkgConfig::HTTPLIB vsplan_warnings)
+
+add_subdirectory(robot)

@@ -59,10 +59,11 @@ vsplan_core_subsystem(planners
   DEPENDS vsplan_core_certify vsplan_core_estimation
   PRIVATE_LIBS vsplan_core_certify_internal vsplan_core_solvers_internal PkgConfig::IPOPT)
 # Control laws on virtual-plane features (interaction matrix, classic IBVS,
-# Shen–Chesi (43), saturation) and the depths of Shen–Chesi (44).
+# Shen–Chesi (43), saturation), the depths of Shen–Chesi (44) and the
+# kinematic obstacle guard.
 vsplan_core_subsystem(control
-  SOURCES camera_twist.cc interaction_matrix.cc control_laws.cc feature_depth.cc
-  DEPENDS vsplan_core_path)
+  SOURCES camera_twist.cc interaction_matrix.cc control_laws.cc feature_depth.cc obstacle_guard.cc
+  DEPENDS vsplan_core_path vsplan_core_scene)
 vsplan_core_subsystem(sim
   SOURCES synthetic_scene.cc eye_in_hand_simulator.cc
   DEPENDS vsplan_core_estimation vsplan_core_control
@@ -70,7 +71,7 @@ vsplan_core_subsystem(sim
 # Tracking a plan on a robot: the planned features s_p(w) and ds_p/dw, and the
 # per-period controller with its safety states.
 vsplan_core_subsystem(tracking
-  SOURCES tracked_plan.cc planned_features.cc tracking_controller.cc
+  SOURCES tracked_plan.cc planned_features.cc reference_clock.cc tracking_controller.cc
   DEPENDS vsplan_core_control vsplan_core_planners)
 
 # What api, service and clients link: every subsystem, public headers only.

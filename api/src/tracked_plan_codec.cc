@@ -49,31 +49,19 @@ std::optional<Eigen::Vector4d> ReadVector4(const Field& field) {
   return v;
 }
 
-// Chesi (25): the free coefficients are the middle ones; the end pose is
-// the sum of all (so that CameraPath rebuilds the same top coefficient up
-// to rounding).
 std::optional<CameraPath> ReadPath(const Field& coefficients) {
   const auto rotation = internal::ReadArrayOf(Member(coefficients, "rotation"), ReadVector4);
   const auto translation = internal::ReadArrayOf(Member(coefficients, "translation"), internal::ReadVector3);
   const auto sigma = internal::ReadInt(Member(coefficients, "rotation_degree"), 1, kMaxPathDegree);
   const auto tau = internal::ReadInt(Member(coefficients, "translation_degree"), 1, kMaxPathDegree);
   if (!rotation || !translation || !sigma || !tau) return std::nullopt;
-  if (static_cast<int>(rotation->size()) != *sigma + 1 || static_cast<int>(translation->size()) != *tau + 1) {
-    coefficients.Report(error_codes::kInvalidValue, "must have degree + 1 coefficients per polynomial");
-    return std::nullopt;
-  }
-  Eigen::Vector4d r_end = Eigen::Vector4d::Zero();
-  Eigen::Vector3d t_end = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector4d& r : *rotation) r_end += r;
-  for (const Eigen::Vector3d& t : *translation) t_end += t;
-  if (!(r_end.norm() > 0.0)) {
-    coefficients.Report(error_codes::kInvalidValue, "ends on a zero quaternion");
-    return std::nullopt;
-  }
-  const std::vector<Eigen::Vector4d> free_rotation(rotation->begin() + 1, rotation->end() - 1);
-  const std::vector<Eigen::Vector3d> free_translation(translation->begin() + 1, translation->end() - 1);
-  return CameraPath(EulerMatrix(r_end) / r_end.squaredNorm(), t_end, static_cast<int>(*sigma), static_cast<int>(*tau),
-                    free_rotation, free_translation);
+  std::optional<CameraPath> path;
+  if (static_cast<int>(rotation->size()) == *sigma + 1 && static_cast<int>(translation->size()) == *tau + 1)
+    path = PathFromCoefficients(*rotation, *translation);
+  if (!path)
+    coefficients.Report(error_codes::kInvalidValue,
+                        "must have degree + 1 coefficients per polynomial and a non-zero r(1)");
+  return path;
 }
 
 // The PBVS motion: poses at the sample times integrated from the identity
@@ -174,6 +162,13 @@ bool ReadFeatures(const Field& document, TrackedPlan& plan) {
   return true;
 }
 
+std::optional<Obstacle> ReadObstacle(const Field& field) {
+  const auto center = internal::ReadVector3(Member(field, "center_m"));
+  const auto safe = internal::ReadNumber(Member(field, "safe_distance_m"), internal::NumberRange::Positive());
+  if (!center || !safe) return std::nullopt;
+  return Obstacle{*center, *safe};
+}
+
 // The decoded trajectory against the plan's samples.
 bool AgreesWithSamples(const Field& samples_field, const TrackedPlan& plan) {
   const auto samples = internal::ReadArray(samples_field, 2);
@@ -214,6 +209,12 @@ std::optional<TrackedPlan> ReadTrackedPlan(const Field& document, double metres_
   plan.metres_per_unit = *metric ? 1.0 : metres_per_unit;
   const Field trajectory = Member(document, "trajectory");
   if (!ReadTrajectory(trajectory, plan) || !ReadFeatures(document, plan)) return std::nullopt;
+  const Field obstacles = Member(Member(document, "constraints", false), "obstacles", false);
+  if (obstacles.value != nullptr) {
+    auto read = internal::ReadArrayOf(obstacles, ReadObstacle);
+    if (!read) return std::nullopt;
+    plan.obstacles = std::move(*read);
+  }
   const PlannedPoseRate end = PlannedPoseAndRate(plan, 1.0);
   plan.scene.R_initial_desired = end.pose.R_initial_camera;
   plan.scene.t_initial_desired = end.pose.t_initial_camera;

@@ -31,10 +31,27 @@ std::optional<std::string> ValidateMotion(const SampledMotion& motion) {
 
 }  // namespace
 
-TrackedPlan MakeTrackedPlan(const Plan& plan, const PlanningScene& scene, double metres_per_unit) {
+std::optional<CameraPath> PathFromCoefficients(const std::vector<Eigen::Vector4d>& rotation,
+                                               const std::vector<Eigen::Vector3d>& translation) {
+  const int sigma = static_cast<int>(rotation.size()) - 1;
+  const int tau = static_cast<int>(translation.size()) - 1;
+  if (sigma < 1 || sigma > kMaxPathDegree || tau < 1 || tau > kMaxPathDegree) return std::nullopt;
+  if (!AllFinite(rotation) || !AllFinite(translation)) return std::nullopt;
+  Eigen::Vector4d r_end = Eigen::Vector4d::Zero();
+  Eigen::Vector3d t_end = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector4d& r : rotation) r_end += r;
+  for (const Eigen::Vector3d& t : translation) t_end += t;
+  if (!(r_end.squaredNorm() > 0.0)) return std::nullopt;
+  return CameraPath(EulerMatrix(r_end) / r_end.squaredNorm(), t_end, sigma, tau,
+                    std::vector<Eigen::Vector4d>(rotation.begin() + 1, rotation.end() - 1),
+                    std::vector<Eigen::Vector3d>(translation.begin() + 1, translation.end() - 1));
+}
+
+TrackedPlan MakeTrackedPlan(const Plan& plan, const PlanningScene& scene, const PlanConstraints& constraints,
+                            double metres_per_unit) {
   VSPLAN_CHECK(plan.path.has_value() != plan.motion.has_value());
   VSPLAN_CHECK(metres_per_unit > 0.0);
-  return TrackedPlan{plan.path, plan.motion, scene, metres_per_unit};
+  return TrackedPlan{plan.path, plan.motion, scene, metres_per_unit, constraints.obstacles};
 }
 
 std::optional<std::string> ValidateTrackedPlan(const TrackedPlan& plan) {
@@ -51,6 +68,9 @@ std::optional<std::string> ValidateTrackedPlan(const TrackedPlan& plan) {
     return "a feature has a non-finite number";
   for (const int index : s.correspondence_index)
     if (index < 0) return "a correspondence index is negative";
+  for (const Obstacle& o : plan.obstacles)
+    if (!o.center_initial_m.allFinite() || !(o.safe_distance_m > 0.0) || !std::isfinite(o.safe_distance_m))
+      return "an obstacle needs a finite centre and a finite safe distance > 0";
   if (plan.path) {
     if (!AllFinite(plan.path->rotation_coefficients()) || !AllFinite(plan.path->translation_coefficients()))
       return "the path has a non-finite coefficient";

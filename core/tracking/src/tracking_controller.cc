@@ -7,6 +7,7 @@
 #include "vsplan/core/base/result.h"
 #include "vsplan/core/control/control_laws.h"
 #include "vsplan/core/control/feature_depth.h"
+#include "vsplan/core/control/interaction_matrix.h"
 
 namespace vsplan {
 
@@ -92,7 +93,9 @@ void TrackingController::EstimateDepths(const PlannedFeatures& planned, ControlS
   PoseRefinementOptions refinement_options;
   refinement_options.estimate_translation = !plan_.scene.bearing_only;
   const std::optional<PoseRefinement> refined =
-      RefineCameraPose(usable_.points, usable_.current, pose_estimate_, refinement_options);
+      options_.depth_source == DepthSource::kCurrentView
+          ? RefineCameraPose(usable_.points, usable_.current, pose_estimate_, refinement_options)
+          : std::nullopt;
   if (refined && refined->rms_residual <= options_.max_pose_residual) {
     pose_estimate_ = refined->pose;
     step->depth_source = DepthSource::kCurrentView;
@@ -111,36 +114,59 @@ void TrackingController::EstimateDepths(const PlannedFeatures& planned, ControlS
   }
 }
 
+std::vector<Eigen::Vector2d> TrackingController::RemovableErrorPx() const {
+  const std::size_t n = usable_.current.size();
+  std::vector<Eigen::Vector2d> error(n);
+  for (std::size_t k = 0; k < n; ++k) error[k] = usable_.current[k] - usable_.planned[k];
+  const Vector6d x = SolveInteraction(usable_.current, usable_.depths, error);
+  std::vector<Eigen::Vector2d> removable(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector2d& m = usable_.current[k];
+    Eigen::Matrix<double, 2, 3> d_pixel;  // the inverse lift's Jacobian at m
+    const bool projectable = plan_.scene.camera.Project(Eigen::Vector3d(m.x(), m.y(), 1.0), &d_pixel).has_value();
+    removable[k] = projectable
+                       ? Eigen::Vector2d(d_pixel.leftCols<2>() * (PointInteractionMatrix(m, usable_.depths[k]) * x))
+                       : Eigen::Vector2d::Zero();
+  }
+  return removable;
+}
+
 bool TrackingController::ConvergedAfter(std::span<const std::optional<Eigen::Vector2d>> measured,
                                         const PlannedFeatures& planned) {
-  std::vector<std::optional<Eigen::Vector2d>>& slot = window_[window_next_];
+  const std::vector<Eigen::Vector2d> removable = RemovableErrorPx();
+  std::vector<std::optional<FeatureErrors>>& slot = window_[window_next_];
   slot.assign(planned.features.size(), std::nullopt);
-  for (const int j : usable_.feature) {
+  for (std::size_t k = 0; k < usable_.feature.size(); ++k) {
+    const int j = usable_.feature[k];
     const std::size_t index = static_cast<std::size_t>(plan_.scene.correspondence_index[j]);
-    slot[j] = *measured[index] - *planned.features[j].pixel;
+    slot[j] = FeatureErrors{*measured[index] - *planned.features[j].pixel, removable[k]};
   }
   window_next_ = (window_next_ + 1) % options_.convergence_window;
   window_filled_ = std::min(window_filled_ + 1, options_.convergence_window);
   if (window_filled_ < options_.convergence_window) return false;
-  double squared = 0.0;
+  double error_squared = 0.0, removable_squared = 0.0;
   int features = 0;
   for (std::size_t j = 0; j < planned.features.size(); ++j) {
-    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    FeatureErrors sum{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
     int count = 0;
     for (const auto& errors : window_) {
       if (!errors[j]) continue;
-      sum += *errors[j];
+      sum.error_px += errors[j]->error_px;
+      sum.removable_px += errors[j]->removable_px;
       ++count;
     }
     if (count == 0) continue;
-    squared += (sum / count).squaredNorm();
+    error_squared += (sum.error_px / count).squaredNorm();
+    removable_squared += (sum.removable_px / count).squaredNorm();
     ++features;
   }
-  return features > 0 && std::sqrt(squared / features) <= options_.convergence_px;
+  return features > 0 && std::sqrt(removable_squared / features) <= options_.convergence_px &&
+         std::sqrt(error_squared / features) <= options_.residual_limit_px;
 }
 
 ControlStep TrackingController::Step(std::span<const std::optional<Eigen::Vector2d>> measured,
-                                     const std::optional<ReferenceClock>& reference) {
+                                     const std::optional<ReferenceClock>& reference,
+                                     const std::optional<MotionPose>& robot_pose) {
   if (abort_requested_ && state_ != RobotState::kConverged) state_ = RobotState::kAborted;
   if (state_ == RobotState::kTracking && !reference) state_ = RobotState::kWatchdog;
   if (state_ == RobotState::kIdle && reference) state_ = RobotState::kTracking;
@@ -170,6 +196,11 @@ ControlStep TrackingController::Step(std::span<const std::optional<Eigen::Vector
   } else {
     twist = TrackingTwist(usable_.current, usable_.planned, usable_.derivative, usable_.depths,
                           PathRate(reference->lambda1_per_s, step.w), reference->lambda2_per_s);
+  }
+  if (options_.obstacle_guard && robot_pose && !plan_.obstacles.empty()) {
+    const GuardedTwist guarded = GuardTwist(twist, *robot_pose, plan_.obstacles, options_.guard);
+    twist = guarded.twist;
+    step.guarded = guarded.modified;
   }
   step.saturation = SaturationFactor(twist, options_.limits);
   step.twist = SaturateTwist(twist, options_.limits);

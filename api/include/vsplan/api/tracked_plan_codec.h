@@ -8,7 +8,8 @@
 // its held twists, sampled_motion.h) and "image_trajectories" (the planned
 // features' correspondence indices; their first and last pixels are the
 // measured ones, from which the Chesi (28) corrections are recovered as
-// pixel minus projection at w = 0 and w = 1). Other members are ignored, so
+// pixel minus projection at w = 0 and w = 1), "constraints" "obstacles" (for
+// the robot's kinematic guard). Other members are ignored, so
 // that a robot accepts plans with fields added later.
 //
 // The result is checked against the plan's own "samples": a trajectory that

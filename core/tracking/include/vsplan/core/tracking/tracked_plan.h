@@ -10,10 +10,13 @@
 // (39)–(41) and their derivative exactly (planned_features.h).
 
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "vsplan/core/path/camera_path.h"
 #include "vsplan/core/path/sampled_motion.h"
 #include "vsplan/core/planners/plan.h"
+#include "vsplan/core/scene/plan_constraints.h"
 #include "vsplan/core/scene/planning_scene.h"
 
 namespace vsplan {
@@ -29,15 +32,27 @@ struct TrackedPlan {
   // with unit-norm translation the camera-centre distance; on a pure
   // rotation (points are unit bearings) the assumed distance of the target.
   double metres_per_unit = 1.0;
+  // The plan's obstacle points (initial camera frame, metres), for the
+  // robot's kinematic guard (obstacle_guard.h).
+  std::vector<Obstacle> obstacles;
 };
 
 // The tracked plan of a planned run. Precondition (checked): the plan has a
 // path or a motion; metres_per_unit > 0.
-TrackedPlan MakeTrackedPlan(const Plan& plan, const PlanningScene& scene, double metres_per_unit = 1.0);
+TrackedPlan MakeTrackedPlan(const Plan& plan, const PlanningScene& scene, const PlanConstraints& constraints,
+                            double metres_per_unit = 1.0);
+
+// The path with these coefficients (lowest degree first, degree = size - 1):
+// Chesi (25)'s free coefficients are the middle ones and the end pose is the
+// sum of all, so CameraPath rebuilds the same polynomials up to rounding.
+// nullopt when a degree is outside 1..kMaxPathDegree, a coefficient is not
+// finite, or r(1) = 0.
+std::optional<CameraPath> PathFromCoefficients(const std::vector<Eigen::Vector4d>& rotation,
+                                               const std::vector<Eigen::Vector3d>& translation);
 
 // nullopt when the plan is well formed for tracking, else what is wrong:
 // neither or both trajectories, sizes of the scene's per-feature vectors that
-// differ, non-finite numbers, a non-positive metres_per_unit.
+// differ, non-finite numbers, a non-positive metres_per_unit or safe distance.
 std::optional<std::string> ValidateTrackedPlan(const TrackedPlan& plan);
 
 }  // namespace vsplan

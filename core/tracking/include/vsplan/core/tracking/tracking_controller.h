@@ -10,13 +10,25 @@
 //
 //   idle          no reference yet; zero twist
 //   tracking      the law runs
-//   converged     the final reference is reached: the windowed mean pixel
-//                 error of the tracked features is within convergence_px;
-//                 zero twist from then on
+//   converged     the final reference is reached: over the last
+//                 convergence_window steps, the mean of the error the camera
+//                 can still remove (its projection L L^+ e on the range of the
+//                 interaction matrix, in pixels) is within convergence_px
+//                 RMS, and the mean error itself within residual_limit_px
+//                 (so that a local minimum of IBVS is not taken for the
+//                 goal); zero twist from then on. With noisy desired pixels
+//                 no pose reproduces them all, so the error itself settles
+//                 at the noise, not at zero: only its removable part can be
+//                 asked to vanish.
 //   aborted       Abort() was called; zero twist from the next step on
 //   watchdog      tracking, and no fresh reference: zero twist from then on
 //   lost_features fewer than min_features planned features usable; zero
 //                 twist from then on
+//
+// Obstacles (obstacle_guard.h): when the caller passes the robot's camera
+// pose from its kinematics, the twist is kept out of every obstacle's safe
+// sphere of the plan before it is saturated; without kinematics nothing
+// guards the obstacles but the plan's certificate in the estimated scene.
 //
 // Every state but idle and tracking is final for the execution (a new
 // execution is a new controller).
@@ -45,8 +57,10 @@
 #include <vector>
 
 #include "vsplan/core/control/camera_twist.h"
+#include "vsplan/core/control/obstacle_guard.h"
 #include "vsplan/core/path/sampled_motion.h"
 #include "vsplan/core/tracking/planned_features.h"
+#include "vsplan/core/tracking/reference_clock.h"
 #include "vsplan/core/tracking/tracked_plan.h"
 
 namespace vsplan {
@@ -63,24 +77,19 @@ std::optional<ControlLaw> ParseControlLaw(std::string_view name);
 enum class DepthSource { kCurrentView, kPlannedPose };
 std::string_view DepthSourceName(DepthSource source);  // "current_view", "planned_pose"
 
-// The reference of one instant (the DDS TrackingReference): time since the
-// start, the path parameter (Shen–Chesi (42) w = 1 - e^(-lambda1 t) when the
-// service follows it), the gains and whether this is the final reference.
-struct ReferenceClock {
-  double t_s = 0.0;
-  double w = 0.0;
-  double lambda1_per_s = 0.5;
-  double lambda2_per_s = 1.0;
-  bool final = false;
-};
-
 struct ControllerOptions {
   ControlLaw law = ControlLaw::kTracking;
   TwistLimits limits;
   int min_features = 4;             // fewer usable planned features: lost_features
-  double convergence_px = 0.5;      // RMS over features of the windowed mean pixel error
-  int convergence_window = 25;      // control steps on the final reference
+  double convergence_px = 0.2;      // RMS over features of the windowed mean removable error
+  double residual_limit_px = 3.0;   // RMS over features of the windowed mean error
+  int convergence_window = 50;      // control steps on the final reference
   double max_pose_residual = 0.05;  // virtual-plane RMS accepted from the pose refinement
+  // kCurrentView: refine the pose from the view, the planned pose when that
+  // fails; kPlannedPose: always the planned pose (for comparison).
+  DepthSource depth_source = DepthSource::kCurrentView;
+  bool obstacle_guard = true;  // with kinematics (Step's robot_pose)
+  ObstacleGuardOptions guard;
 };
 
 struct ControlStep {
@@ -92,6 +101,7 @@ struct ControlStep {
   double error_norm = 0.0;    // |s - s_p|, stacked virtual-plane vector (dimensionless)
   double error_rms_px = 0.0;  // RMS over usable features of |pixel - planned pixel|
   double saturation = 1.0;    // the factor applied by SaturateTwist
+  bool guarded = false;       // the obstacle guard changed the twist
   DepthSource depth_source = DepthSource::kPlannedPose;
   MotionPose pose_estimate;  // T_initial_camera the depths were taken at (plan units)
 };
@@ -104,8 +114,11 @@ class TrackingController {
 
   // `measured` is indexed by correspondence index (TrackedPlan::scene
   // .correspondence_index); an index beyond its size is not measured.
+  // `robot_pose`: T_initial_camera from the robot's kinematics (metres),
+  // when it has them.
   ControlStep Step(std::span<const std::optional<Eigen::Vector2d>> measured,
-                   const std::optional<ReferenceClock>& reference);
+                   const std::optional<ReferenceClock>& reference,
+                   const std::optional<MotionPose>& robot_pose = std::nullopt);
 
   // Zero twist from the next Step on, state aborted (unless converged).
   void Abort();
@@ -128,6 +141,8 @@ class TrackingController {
                      ControlStep* step);
   void EstimateDepths(const PlannedFeatures& planned, ControlStep* step);
   bool ConvergedAfter(std::span<const std::optional<Eigen::Vector2d>> measured, const PlannedFeatures& planned);
+  // Per usable feature, its part of L L^+ (s - s_p) in pixels.
+  std::vector<Eigen::Vector2d> RemovableErrorPx() const;
 
   TrackedPlan plan_;
   ControllerOptions options_;
@@ -138,8 +153,13 @@ class TrackingController {
   MotionPose pose_estimate_;
   Usable usable_;
   // Convergence window: a ring of the last convergence_window steps' pixel
-  // errors, one per plan feature (nullopt where it was not usable).
-  std::vector<std::vector<std::optional<Eigen::Vector2d>>> window_;
+  // errors and removable errors, one per plan feature (nullopt where it was
+  // not usable).
+  struct FeatureErrors {
+    Eigen::Vector2d error_px;
+    Eigen::Vector2d removable_px;
+  };
+  std::vector<std::vector<std::optional<FeatureErrors>>> window_;
   int window_next_ = 0;
   int window_filled_ = 0;
 };

@@ -1,0 +1,71 @@
+#pragma once
+// Typed DDS writers and readers of the contract's messages (messages.h),
+// over the Cyclone C API: the topic is created with the generated type, the
+// QoS profile (qos.h) is applied in code, every return code is checked.
+// Instantiated for TrackingPlanMessage, TrackingReferenceMessage,
+// RobotFeedbackMessage, ExecutionControlMessage and Ros2TwistStamped
+// (endpoints.cc); the generated C types stay private to vsplan_dds.
+//
+// Thread-safety: Cyclone's entities are thread-safe; one Writer or Reader
+// object should be used from one thread at a time.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "vsplan/dds/dds_result.h"
+#include "vsplan/dds/participant.h"
+#include "vsplan/dds/qos.h"
+
+namespace vsplan::dds {
+
+template <class Message>
+class Writer {
+ public:
+  static DdsResult<Writer> Create(const Participant& participant, const std::string& topic_name, const QosProfile& qos);
+
+  DdsStatus Write(const Message& message);
+  // Disposes and unregisters the instance of the message's key (a finished
+  // execution's TrackingPlan, say).
+  DdsStatus Dispose(const Message& key);
+  // Readers currently matched (publication-matched status).
+  int MatchedReaders() const;
+  // Offered deadlines missed so far, and readers refused for incompatible QoS.
+  std::uint32_t OfferedDeadlineMissedTotal() const;
+  std::uint32_t OfferedIncompatibleQosTotal() const;
+
+ private:
+  Writer() = default;
+  Entity topic_;
+  Entity writer_;
+};
+
+struct LivelinessCounts {
+  int alive = 0;      // writers currently alive
+  int not_alive = 0;  // writers whose liveliness was lost
+};
+
+template <class Message>
+class Reader {
+ public:
+  static DdsResult<Reader> Create(const Participant& participant, const std::string& topic_name, const QosProfile& qos);
+
+  // Takes up to `max` samples, oldest first; samples that are not data
+  // (disposals) are skipped, samples that do not decode to a valid message
+  // (a malformed plan, say) are dropped and counted in rejected().
+  DdsResult<std::vector<Message>> Take(std::size_t max = 64);
+  int MatchedWriters() const;
+  LivelinessCounts Liveliness() const;
+  std::uint32_t RequestedDeadlineMissedTotal() const;
+  std::uint32_t RequestedIncompatibleQosTotal() const;
+  std::uint64_t rejected() const { return rejected_; }
+
+ private:
+  Reader() = default;
+  Entity topic_;
+  Entity reader_;
+  std::uint64_t rejected_ = 0;
+};
+
+}  // namespace vsplan::dds

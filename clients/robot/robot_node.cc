@@ -1,0 +1,172 @@
+#include "robot_node.h"
+
+#include "control_step.h"
+#include "vsplan/core/tracking/reference_clock.h"
+#include "vsplan/dds/qos.h"
+
+namespace vsplan::robot {
+
+namespace {
+
+// Plans kept for executions that may still start.
+constexpr std::size_t kMaxKeptPlans = 16;
+
+template <class Endpoint>
+dds::DdsStatus Assign(std::optional<Endpoint>& slot, dds::DdsResult<Endpoint> created) {
+  if (!created.ok()) return created.error();
+  slot.emplace(std::move(created).value());
+  return std::nullopt;
+}
+
+// "/<robot>/cmd_camvel", visp_ros's name for a camera twist command.
+std::string DefaultRos2TwistName(const std::string& robot_id) {
+  std::string name(1, '/');
+  name.append(dds::Ros2NameToken(robot_id));
+  name.append("/cmd_camvel");
+  return name;
+}
+
+}  // namespace
+
+RobotNode::RobotNode(const RobotOptions& options, Robot& robot, LoopClock& clock, RunLog* log,
+                     dds::Participant participant)
+    : options_(options), robot_(robot), clock_(clock), log_(log), participant_(std::move(participant)) {}
+
+dds::DdsResult<std::unique_ptr<RobotNode>> RobotNode::Create(const RobotOptions& options, Robot& robot,
+                                                             LoopClock& clock, RunLog* log) {
+  dds::DomainOptions domain{options.domain_id, std::nullopt};
+  if (options.dds_loopback) domain.config_xml = dds::LoopbackConfigXml();
+  dds::DdsResult<dds::Participant> participant = dds::Participant::Create(domain);
+  if (!participant.ok()) return participant.error();
+  std::unique_ptr<RobotNode> node(new RobotNode(options, robot, clock, log, std::move(participant).value()));
+  const dds::Participant& p = node->participant_;
+  using namespace vsplan::dds;
+  if (DdsStatus s =
+          Assign(node->plans_in_, Reader<TrackingPlanMessage>::Create(p, kTrackingPlanTopic, TrackingPlanQos())))
+    return *s;
+  if (DdsStatus s = Assign(node->control_in_,
+                           Reader<ExecutionControlMessage>::Create(p, kExecutionControlTopic, ExecutionControlQos())))
+    return *s;
+  if (DdsStatus s = Assign(node->references_in_,
+                           Reader<TrackingReferenceMessage>::Create(p, kTrackingReferenceTopic,
+                                                                    TrackingReferenceReaderQos(options.watchdog_s()))))
+    return *s;
+  if (DdsStatus s = Assign(node->feedback_out_,
+                           Writer<RobotFeedbackMessage>::Create(p, kRobotFeedbackTopic, RobotFeedbackWriterQos())))
+    return *s;
+  const std::string ros_name = options.ros_topic.value_or(DefaultRos2TwistName(options.robot_id));
+  if (ros_name != "none") {
+    if (DdsStatus s = Assign(node->ros_out_, Ros2TwistOutput::Create(p, ros_name, options.ros_frame_id))) return *s;
+  }
+  return node;
+}
+
+void RobotNode::StartExecution(const std::string& execution_id) {
+  const auto plan = plans_.find(execution_id);
+  if (plan == plans_.end()) {
+    pending_start_ = execution_id;
+    return;
+  }
+  pending_start_.reset();
+  execution_.reset(new Execution{execution_id, plan->second.plan_id,
+                                 TrackingController(plan->second.plan, options_.controller), std::nullopt, 0.0,
+                                 RobotState::kIdle});
+  for (auto it = plans_.begin(); plans_.size() > kMaxKeptPlans && it != plans_.end();)
+    it = it->first == execution_id ? std::next(it) : plans_.erase(it);
+}
+
+dds::DdsStatus RobotNode::TakeInputs(double now_s) {
+  dds::DdsResult<std::vector<dds::TrackingPlanMessage>> plans = plans_in_->Take();
+  if (!plans.ok()) return plans.error();
+  for (dds::TrackingPlanMessage& plan : plans.value()) {
+    if (plan.robot_id != options_.robot_id) continue;
+    const std::string id = plan.execution_id;
+    plans_.insert_or_assign(id, std::move(plan));
+    if (pending_start_ == id) StartExecution(id);
+  }
+  dds::DdsResult<std::vector<dds::ExecutionControlMessage>> commands = control_in_->Take();
+  if (!commands.ok()) return commands.error();
+  for (const dds::ExecutionControlMessage& command : commands.value()) {
+    if (command.robot_id != options_.robot_id) continue;
+    if (command.command == dds::ExecutionCommand::kStart) {
+      StartExecution(command.execution_id);
+    } else {
+      if (execution_ && (command.execution_id.empty() || command.execution_id == execution_->id))
+        execution_->controller.Abort();
+      if (pending_start_ == command.execution_id) pending_start_.reset();
+    }
+  }
+  dds::DdsResult<std::vector<dds::TrackingReferenceMessage>> references = references_in_->Take();
+  if (!references.ok()) return references.error();
+  for (dds::TrackingReferenceMessage& reference : references.value()) {
+    if (reference.robot_id != options_.robot_id || !execution_ || reference.execution_id != execution_->id) continue;
+    execution_->reference = std::move(reference);
+    execution_->reference_received_s = now_s;
+  }
+  return std::nullopt;
+}
+
+std::optional<ReferenceClock> RobotNode::FreshReference(double now_s) const {
+  if (!execution_ || !execution_->reference) return std::nullopt;
+  const double age = now_s - execution_->reference_received_s;
+  if (age > options_.watchdog_s()) return std::nullopt;
+  return AdvanceClock(execution_->reference->clock, std::max(0.0, age));
+}
+
+dds::DdsStatus RobotNode::PublishFeedback(std::int64_t k, const FeatureFrame& frame, const ControlStep& control) {
+  dds::RobotFeedbackMessage feedback;
+  feedback.robot_id = options_.robot_id;
+  feedback.seq = static_cast<std::uint64_t>(k);
+  feedback.stamp_ns = dds::NowNs();
+  feedback.state = control.state;
+  if (execution_) {
+    feedback.execution_id = execution_->id;
+    if (execution_->reference) feedback.reference_seq = execution_->reference->seq;
+  }
+  feedback.t_s = control.t_s;
+  feedback.w = control.w;
+  for (std::size_t i = 0; i < frame.pixels.size(); ++i) {
+    const std::optional<Eigen::Vector2d>& pixel = frame.pixels[i];
+    feedback.features.push_back({static_cast<int>(i), pixel.has_value(), pixel.value_or(Eigen::Vector2d::Zero())});
+  }
+  feedback.feature_error_norm = control.error_norm;
+  feedback.feature_error_rms_px = control.error_rms_px;
+  feedback.visible_features = control.usable_features;
+  feedback.twist = control.twist;
+  return feedback_out_->Write(feedback);
+}
+
+dds::DdsStatus RobotNode::Step(std::int64_t k, double now_s) {
+  if (dds::DdsStatus status = TakeInputs(now_s)) return status;
+  if (!execution_) {
+    const FeatureFrame frame = robot_.ReadFeatures();
+    robot_.Stop();
+    const ControlStep idle;
+    if (log_ && !logged_idle_) log_->Write(LogLine{k, now_s, &frame, &idle, robot_.CameraPose(), ""});
+    logged_idle_ = true;
+    return PublishFeedback(k, frame, idle);
+  }
+  const StepOutcome outcome = RunControlStep(robot_, execution_->controller, FreshReference(now_s));
+  const RobotState state = outcome.control.state;
+  const bool changed = state != execution_->last_state;
+  if (log_ && (state == RobotState::kTracking || changed))
+    log_->Write(LogLine{k, now_s, &outcome.frame, &outcome.control, robot_.CameraPose(), execution_->id});
+  if (ros_out_ && (state == RobotState::kTracking || changed)) {
+    if (dds::DdsStatus status = ros_out_->Publish(outcome.control.twist, dds::NowNs())) return status;
+  }
+  execution_->last_state = state;
+  return PublishFeedback(k, outcome.frame, outcome.control);
+}
+
+dds::DdsStatus RobotNode::Run(const std::atomic<bool>& stop) {
+  const double start_s = clock_.NowS();
+  dds::DdsStatus status;
+  for (std::int64_t k = 0; !stop.load() && !status; ++k) {
+    status = Step(k, clock_.NowS());
+    clock_.SleepUntil(start_s + (k + 1) * options_.period_s());
+  }
+  robot_.Stop();
+  return status;
+}
+
+}  // namespace vsplan::robot

@@ -1,0 +1,81 @@
+#pragma once
+// vsplan-robot with a service: the robot's side of the DDS contract
+// (api/dds/idl/vsplan_tracking.idl).
+//
+// Every control period (on the wall clock) it takes what arrived for its
+// robot_id — TrackingPlan samples, ExecutionControl commands, the latest
+// TrackingReference — and runs one step of the current execution:
+//   START E      a new execution of plan E (at once if the plan arrived, else
+//                when it does); the previous one, if any, is dropped
+//   ABORT E      the current execution (E or empty: any) stops, zero twist
+//                within this period, state aborted
+//   references   of the current execution: the last one, advanced to this
+//                instant by Shen–Chesi (42), is the controller's clock while
+//                it is fresh (received within --watchdog-periods); after that
+//                the controller trips to watchdog (tracking_controller.h)
+// and publishes RobotFeedback (every period, idle too) and the ROS 2 twist
+// (every period while tracking, and the zero twist once when it stops).
+
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "loop_clock.h"
+#include "robot.h"
+#include "robot_options.h"
+#include "ros2_output.h"
+#include "run_log.h"
+#include "vsplan/dds/endpoints.h"
+#include "vsplan/dds/messages.h"
+#include "vsplan/dds/participant.h"
+
+namespace vsplan::robot {
+
+class RobotNode {
+ public:
+  // Creates the participant, the readers and the writers.
+  static dds::DdsResult<std::unique_ptr<RobotNode>> Create(const RobotOptions& options, Robot& robot, LoopClock& clock,
+                                                           RunLog* log);
+
+  // Runs the loop until `stop` is set; the robot is stopped on return.
+  // nullopt on a clean stop, else the DDS error that ended it.
+  dds::DdsStatus Run(const std::atomic<bool>& stop);
+
+ private:
+  struct Execution {
+    std::string id;
+    std::string plan_id;
+    TrackingController controller;
+    std::optional<dds::TrackingReferenceMessage> reference;
+    double reference_received_s = 0.0;
+    RobotState last_state = RobotState::kIdle;
+  };
+
+  RobotNode(const RobotOptions& options, Robot& robot, LoopClock& clock, RunLog* log, dds::Participant participant);
+
+  dds::DdsStatus TakeInputs(double now_s);
+  void StartExecution(const std::string& execution_id);
+  std::optional<ReferenceClock> FreshReference(double now_s) const;
+  dds::DdsStatus Step(std::int64_t k, double now_s);
+  dds::DdsStatus PublishFeedback(std::int64_t k, const FeatureFrame& frame, const ControlStep& control);
+
+  RobotOptions options_;
+  Robot& robot_;
+  LoopClock& clock_;
+  RunLog* log_;
+  dds::Participant participant_;
+  std::optional<dds::Reader<dds::TrackingPlanMessage>> plans_in_;
+  std::optional<dds::Reader<dds::ExecutionControlMessage>> control_in_;
+  std::optional<dds::Reader<dds::TrackingReferenceMessage>> references_in_;
+  std::optional<dds::Writer<dds::RobotFeedbackMessage>> feedback_out_;
+  std::optional<Ros2TwistOutput> ros_out_;
+  std::map<std::string, dds::TrackingPlanMessage> plans_;  // this robot's, by execution_id
+  std::optional<std::string> pending_start_;
+  std::unique_ptr<Execution> execution_;
+  bool logged_idle_ = false;
+};
+
+}  // namespace vsplan::robot
