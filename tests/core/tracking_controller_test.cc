@@ -30,12 +30,8 @@ struct LoopResult {
   int current_view_steps = 0;
 };
 
-// The service's clock of Shen–Chesi (42), final once 1 - w < 1e-3.
-ReferenceClock Clock(int k, double lambda1, double lambda2) {
-  const double t = k * kPeriodS;
-  const double w = 1.0 - std::exp(-lambda1 * t);
-  return ReferenceClock{t, w, lambda1, lambda2, 1.0 - w < 1e-3};
-}
+// The service's clock of Shen–Chesi (42).
+ReferenceClock Clock(int k, double lambda1, double lambda2) { return ClockAt(k * kPeriodS, lambda1, lambda2); }
 
 LoopResult RunLoop(const TrackedPlan& plan, const ControllerOptions& options, int max_steps) {
   EyeInHandSimulator sim(plan.scene.camera.intrinsics(), plan.scene.points_initial, PixelNoise{});
@@ -88,6 +84,22 @@ TEST(TrackingControllerTest, IbvsGoesStraightToTheDesiredFeatures) {
 std::vector<std::optional<Eigen::Vector2d>> InitialView(const TrackedPlan& plan) {
   EyeInHandSimulator sim(plan.scene.camera.intrinsics(), plan.scene.points_initial, PixelNoise{});
   return sim.Observe().pixels;
+}
+
+TEST(ReferenceClockTest, FollowsShenChesi42AndAdvancesExactly) {
+  const ReferenceClock c = ClockAt(2.0, 0.5, 1.0);
+  EXPECT_DOUBLE_EQ(c.w, 1.0 - std::exp(-1.0));
+  EXPECT_FALSE(c.final);
+  // Advancing the clock at t by dt is the clock at t + dt.
+  const ReferenceClock advanced = AdvanceClock(c, 0.37);
+  EXPECT_NEAR(advanced.w, ClockAt(2.37, 0.5, 1.0).w, 1e-15);
+  EXPECT_DOUBLE_EQ(advanced.t_s, 2.37);
+  // Final once 1 - w <= 1e-3: t >= ln(1000) / lambda1 = 13.8155 s.
+  EXPECT_FALSE(ClockAt(13.81, 0.5, 1.0).final);
+  const ReferenceClock last = ClockAt(13.82, 0.5, 1.0);
+  EXPECT_TRUE(last.final);
+  EXPECT_EQ(last.w, 1.0);
+  EXPECT_EQ(AdvanceClock(last, 1.0).w, 1.0);
 }
 
 TEST(TrackingControllerTest, IdleUntilAReferenceThenWatchdogWhenReferencesStop) {
