@@ -25,6 +25,11 @@ if(TARGET vsplan_api_tests)
   add_dependencies(vsplan_api_tests vsplan)
 endif()
 
+# vsplan-robot: tracking judged from its log, DDS with two processes, and the
+# ROS 2 twist layout seen by a plain DDS subscriber.
+add_subdirectory(robot)
+add_subdirectory(ros2)
+
 # The API contract: the real vsplan-server against api/openapi.yaml.
 add_subdirectory(contract)
 

@@ -118,6 +118,24 @@ TEST(ControlLawsTest, TrackingIsFeedbackPlusFeedForward) {
   EXPECT_LT((twist - (feedback + rate * feed_forward)).norm(), kSolveTolerance);
 }
 
+TEST(ControlLawsTest, RotationOnlySolvesTheAngularColumnsAlone) {
+  std::mt19937_64 rng(16);
+  for (const int n : {2, 4, 9}) {
+    Features f = RandomFeatures(rng, n);
+    const Eigen::MatrixXd angular = f.L.rightCols(3);
+    const Eigen::VectorXd expected =
+        Eigen::JacobiSVD<Eigen::MatrixXd>(angular, Eigen::ComputeThinU | Eigen::ComputeThinV).solve(f.r);
+    EXPECT_LT((SolveInteractionRotation(f.points, f.rhs) - expected).norm(), kSolveTolerance);
+    // The depths do not matter and the centre does not move.
+    std::vector<double> wrong_depths(f.depths.size(), 7.0);
+    std::vector<Eigen::Vector2d> desired;
+    for (std::size_t j = 0; j < f.points.size(); ++j) desired.push_back(f.points[j] - f.rhs[j]);
+    const CameraTwist twist = IbvsTwist(f.points, desired, wrong_depths, 0.5, TwistDofs::kRotationOnly);
+    EXPECT_TRUE(twist.linear_camera_mps.isZero(0.0));
+    EXPECT_LT((twist.angular_camera_radps + 0.5 * expected).norm(), kSolveTolerance);
+  }
+}
+
 TEST(ControlLawsTest, ZeroErrorAndNoFeedForwardGiveZeroTwist) {
   std::mt19937_64 rng(15);
   const Features f = RandomFeatures(rng, 4);

@@ -13,7 +13,8 @@ namespace {
 constexpr std::size_t kInlineFeatures = 64;
 
 template <class Fill>
-CameraTwist ApplyPseudoInverse(std::span<const Eigen::Vector2d> current, std::span<const double> depths, Fill fill) {
+CameraTwist ApplyPseudoInverse(std::span<const Eigen::Vector2d> current, std::span<const double> depths, TwistDofs dofs,
+                               Fill fill) {
   const std::size_t n = current.size();
   Eigen::Vector2d inline_rhs[kInlineFeatures];
   std::vector<Eigen::Vector2d> heap_rhs;
@@ -23,24 +24,27 @@ CameraTwist ApplyPseudoInverse(std::span<const Eigen::Vector2d> current, std::sp
     rhs = heap_rhs.data();
   }
   for (std::size_t j = 0; j < n; ++j) rhs[j] = fill(j);
-  return CameraTwist::FromStacked(SolveInteraction(current, depths, std::span<const Eigen::Vector2d>(rhs, n)));
+  const std::span<const Eigen::Vector2d> right_side(rhs, n);
+  if (dofs == TwistDofs::kRotationOnly)
+    return CameraTwist{Eigen::Vector3d::Zero(), SolveInteractionRotation(current, right_side)};
+  return CameraTwist::FromStacked(SolveInteraction(current, depths, right_side));
 }
 
 }  // namespace
 
 CameraTwist IbvsTwist(std::span<const Eigen::Vector2d> current, std::span<const Eigen::Vector2d> desired,
-                      std::span<const double> depths, double lambda) {
+                      std::span<const double> depths, double lambda, TwistDofs dofs) {
   VSPLAN_CHECK(current.size() == desired.size() && current.size() == depths.size() && lambda >= 0.0);
-  return ApplyPseudoInverse(current, depths,
+  return ApplyPseudoInverse(current, depths, dofs,
                             [&](std::size_t j) -> Eigen::Vector2d { return -lambda * (current[j] - desired[j]); });
 }
 
 CameraTwist TrackingTwist(std::span<const Eigen::Vector2d> current, std::span<const Eigen::Vector2d> planned,
                           std::span<const Eigen::Vector2d> planned_derivative_dw, std::span<const double> depths,
-                          double path_rate_per_s, double lambda2) {
+                          double path_rate_per_s, double lambda2, TwistDofs dofs) {
   VSPLAN_CHECK(current.size() == planned.size() && current.size() == planned_derivative_dw.size() &&
                current.size() == depths.size() && lambda2 >= 0.0);
-  return ApplyPseudoInverse(current, depths, [&](std::size_t j) -> Eigen::Vector2d {
+  return ApplyPseudoInverse(current, depths, dofs, [&](std::size_t j) -> Eigen::Vector2d {
     return -lambda2 * (current[j] - planned[j]) + path_rate_per_s * planned_derivative_dw[j];
   });
 }

@@ -26,6 +26,11 @@ Vector6d SolveBySvd(std::span<const Eigen::Vector2d> points, std::span<const dou
   return svd.solve(r);
 }
 
+// The angular block: independent of the depth (any value gives it).
+Eigen::Matrix<double, 2, 3> AngularRows(const Eigen::Vector2d& point) {
+  return PointInteractionMatrix(point, 1.0).rightCols<3>();
+}
+
 }  // namespace
 
 InteractionRows PointInteractionMatrix(const Eigen::Vector2d& virtual_point, double depth) {
@@ -52,6 +57,31 @@ Vector6d SolveInteraction(std::span<const Eigen::Vector2d> virtual_points, std::
   if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.rcond() > kNormalEquationsMinRcond)
     return ldlt.solve(projected);
   return SolveBySvd(virtual_points, depths, rhs);
+}
+
+Eigen::Vector3d SolveInteractionRotation(std::span<const Eigen::Vector2d> virtual_points,
+                                         std::span<const Eigen::Vector2d> rhs) {
+  VSPLAN_CHECK(virtual_points.size() == rhs.size());
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d projected = Eigen::Vector3d::Zero();
+  for (std::size_t j = 0; j < virtual_points.size(); ++j) {
+    const Eigen::Matrix<double, 2, 3> L = AngularRows(virtual_points[j]);
+    normal.noalias() += L.transpose() * L;
+    projected.noalias() += L.transpose() * rhs[j];
+  }
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(normal);
+  if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.rcond() > kNormalEquationsMinRcond)
+    return ldlt.solve(projected);
+  const Eigen::Index n = static_cast<Eigen::Index>(virtual_points.size());
+  Eigen::Matrix<double, Eigen::Dynamic, 3> L(2 * n, 3);
+  Eigen::VectorXd r(2 * n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    L.middleRows<2>(2 * j) = AngularRows(virtual_points[j]);
+    r.segment<2>(2 * j) = rhs[j];
+  }
+  Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, 3>> svd(L, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  svd.setThreshold(kPseudoInverseThreshold);
+  return svd.solve(r);
 }
 
 }  // namespace vsplan

@@ -118,7 +118,14 @@ std::vector<Eigen::Vector2d> TrackingController::RemovableErrorPx() const {
   const std::size_t n = usable_.current.size();
   std::vector<Eigen::Vector2d> error(n);
   for (std::size_t k = 0; k < n; ++k) error[k] = usable_.current[k] - usable_.planned[k];
-  const Vector6d x = SolveInteraction(usable_.current, usable_.depths, error);
+  // The twist (per unit gain) the law commands against this error, with the
+  // law's own components.
+  Vector6d x = Vector6d::Zero();
+  if (Dofs() == TwistDofs::kRotationOnly) {
+    x.tail<3>() = SolveInteractionRotation(usable_.current, error);
+  } else {
+    x = SolveInteraction(usable_.current, usable_.depths, error);
+  }
   std::vector<Eigen::Vector2d> removable(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector2d& m = usable_.current[k];
@@ -129,6 +136,13 @@ std::vector<Eigen::Vector2d> TrackingController::RemovableErrorPx() const {
                        : Eigen::Vector2d::Zero();
   }
   return removable;
+}
+
+TwistDofs TrackingController::Dofs() const {
+  // A pure-rotation plan knows no depth: the tracking law turns the camera
+  // only. Classic IBVS stays the classic law (all six components).
+  return options_.law == ControlLaw::kTracking && plan_.scene.bearing_only ? TwistDofs::kRotationOnly
+                                                                           : TwistDofs::kFull;
 }
 
 bool TrackingController::ConvergedAfter(std::span<const std::optional<Eigen::Vector2d>> measured,
@@ -190,12 +204,13 @@ ControlStep TrackingController::Step(std::span<const std::optional<Eigen::Vector
   }
 
   EstimateDepths(*planned, &step);
+  const TwistDofs dofs = Dofs();
   CameraTwist twist;
   if (to_desired) {
-    twist = IbvsTwist(usable_.current, usable_.planned, usable_.depths, reference->lambda2_per_s);
+    twist = IbvsTwist(usable_.current, usable_.planned, usable_.depths, reference->lambda2_per_s, dofs);
   } else {
     twist = TrackingTwist(usable_.current, usable_.planned, usable_.derivative, usable_.depths,
-                          PathRate(reference->lambda1_per_s, step.w), reference->lambda2_per_s);
+                          PathRate(reference->lambda1_per_s, step.w), reference->lambda2_per_s, dofs);
   }
   if (options_.obstacle_guard && robot_pose && !plan_.obstacles.empty()) {
     const GuardedTwist guarded = GuardTwist(twist, *robot_pose, plan_.obstacles, options_.guard);

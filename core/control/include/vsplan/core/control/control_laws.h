@@ -15,11 +15,18 @@
 
 namespace vsplan {
 
+// Which twist components a law commands. kRotationOnly: the linear velocity
+// is zero and the angular one solves the angular columns of L alone; for a
+// plan that is a pure rotation, whose structure is only bearings, no depth is
+// known and the translational columns (which need one) are left out, so the
+// camera centre does not move (the depths passed are then ignored).
+enum class TwistDofs { kFull, kRotationOnly };
+
 // Classic IBVS (Chaumette & Hutchinson 2006, (3)–(5)):
 //   v = -lambda L^+ (s - s*).
 // Preconditions (checked): equal sizes; lambda >= 0.
 CameraTwist IbvsTwist(std::span<const Eigen::Vector2d> current, std::span<const Eigen::Vector2d> desired,
-                      std::span<const double> depths, double lambda);
+                      std::span<const double> depths, double lambda, TwistDofs dofs = TwistDofs::kFull);
 
 // Shen–Chesi (43): tracking of the planned features s_p(w) with feed-forward,
 //   T_c = -lambda2 L^+ (s - s_p(w)) + lambda1 e^(-lambda1 t) L^+ ds_p/dw,
@@ -29,7 +36,7 @@ CameraTwist IbvsTwist(std::span<const Eigen::Vector2d> current, std::span<const 
 // Preconditions (checked): equal sizes; lambda2 >= 0.
 CameraTwist TrackingTwist(std::span<const Eigen::Vector2d> current, std::span<const Eigen::Vector2d> planned,
                           std::span<const Eigen::Vector2d> planned_derivative_dw, std::span<const double> depths,
-                          double path_rate_per_s, double lambda2);
+                          double path_rate_per_s, double lambda2, TwistDofs dofs = TwistDofs::kFull);
 
 // dw/dt = lambda1 e^(-lambda1 t) = lambda1 (1 - w) under Shen–Chesi (42),
 // written with w so that it stays consistent with a w that was sent (1/s).

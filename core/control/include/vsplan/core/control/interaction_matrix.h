@@ -47,6 +47,12 @@ InteractionRows PointInteractionMatrix(const Eigen::Vector2d& virtual_point, dou
 Vector6d SolveInteraction(std::span<const Eigen::Vector2d> virtual_points, std::span<const double> depths,
                           std::span<const Eigen::Vector2d> rhs);
 
+// The same with the angular columns of L only (3 x 3 normal equations): the
+// rotation-only least-squares solution, whose columns do not depend on the
+// depths (none are passed). SVD of the 2n x 3 block when ill-conditioned.
+Eigen::Vector3d SolveInteractionRotation(std::span<const Eigen::Vector2d> virtual_points,
+                                         std::span<const Eigen::Vector2d> rhs);
+
 // rcond(L^T L) = 1e-8 is cond(L) = 1e4: normal equations then lose at most
 // 8 of 16 digits, far below any feature noise.
 inline constexpr double kNormalEquationsMinRcond = 1e-8;

@@ -39,6 +39,10 @@
 //             w = 1 and no feed-forward;
 //   ibvs      the classic law -lambda2 L^+ (s - s_p(1)), straight to the
 //             desired features whatever w says.
+// On a pure-rotation plan (structure known only as bearings, no depth) the
+// tracking law commands the rotation alone (control_laws.h, TwistDofs);
+// classic IBVS keeps all six components, at depths of metres_per_unit along
+// the bearings.
 //
 // Depths (Shen–Chesi (44), feature_depth.h): the current camera pose is
 // refined from the current view on the plan's structure h_j (PnP by
@@ -57,6 +61,7 @@
 #include <vector>
 
 #include "vsplan/core/control/camera_twist.h"
+#include "vsplan/core/control/control_laws.h"
 #include "vsplan/core/control/obstacle_guard.h"
 #include "vsplan/core/path/sampled_motion.h"
 #include "vsplan/core/tracking/planned_features.h"
@@ -141,8 +146,10 @@ class TrackingController {
                      ControlStep* step);
   void EstimateDepths(const PlannedFeatures& planned, ControlStep* step);
   bool ConvergedAfter(std::span<const std::optional<Eigen::Vector2d>> measured, const PlannedFeatures& planned);
-  // Per usable feature, its part of L L^+ (s - s_p) in pixels.
+  // Per usable feature, its part of L L^+ (s - s_p) in pixels (the law's
+  // components only).
   std::vector<Eigen::Vector2d> RemovableErrorPx() const;
+  TwistDofs Dofs() const;
 
   TrackedPlan plan_;
   ControllerOptions options_;
