@@ -44,7 +44,7 @@ class ChildProcess {
   static std::optional<ChildProcess> Start(const std::vector<std::string>& argv,
                                            const std::vector<std::string>& environment = {});
   ChildProcess(ChildProcess&& other) noexcept;
-  ChildProcess& operator=(ChildProcess&&) = delete;
+  ChildProcess& operator=(ChildProcess&& other) noexcept;
   ~ChildProcess();
 
   void Signal(int signal) const;
@@ -54,6 +54,7 @@ class ChildProcess {
 
  private:
   explicit ChildProcess(pid_t pid) : pid_(pid) {}
+  void Kill();
   pid_t pid_ = -1;
 };
 

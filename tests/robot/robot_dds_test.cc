@@ -1,0 +1,262 @@
+// vsplan-robot over loopback DDS with this test in the service's role, two
+// processes: the plan and the start command reach a robot that joins late
+// (transient-local), references drive it to the desired view, and the
+// safety states — watchdog when references stop, abort within a period —
+// show in its feedback; liveliness tells the service when the robot
+// vanishes; a service that cannot promise references within the robot's
+// watchdog is refused by the DDS deadline QoS.
+//
+// Every test applies the loopback configuration in code and uses its own
+// domain id, so that parallel runs never hear each other (and nothing
+// leaves lo).
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <functional>
+#include <thread>
+
+#include "robot_test_support.h"
+#include "vsplan/api/tracked_plan_codec.h"
+#include "vsplan/core/tracking/reference_clock.h"
+#include "vsplan/dds/endpoints.h"
+#include "vsplan/dds/messages.h"
+#include "vsplan/dds/participant.h"
+#include "vsplan/dds/qos.h"
+
+namespace vsplan::robot_test {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kRateHz = 100.0;
+constexpr double kDiscoveryTimeoutS = 10.0;
+
+double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// The service's side of the contract.
+struct Service {
+  dds::Participant participant;
+  dds::Writer<dds::TrackingPlanMessage> plans;
+  dds::Writer<dds::ExecutionControlMessage> control;
+  dds::Writer<dds::TrackingReferenceMessage> references;
+  dds::Reader<dds::RobotFeedbackMessage> feedback;
+
+  static Service Create(std::uint32_t domain_id, double reference_rate_hz = kRateHz) {
+    auto participant = dds::Participant::Create({domain_id, dds::LoopbackConfigXml()});
+    if (!participant.ok()) throw std::runtime_error(participant.error().message);
+    const dds::Participant& p = participant.value();
+    auto plans = dds::Writer<dds::TrackingPlanMessage>::Create(p, dds::kTrackingPlanTopic, dds::TrackingPlanQos());
+    auto control =
+        dds::Writer<dds::ExecutionControlMessage>::Create(p, dds::kExecutionControlTopic, dds::ExecutionControlQos());
+    auto references = dds::Writer<dds::TrackingReferenceMessage>::Create(
+        p, dds::kTrackingReferenceTopic, dds::TrackingReferenceWriterQos(reference_rate_hz));
+    auto feedback =
+        dds::Reader<dds::RobotFeedbackMessage>::Create(p, dds::kRobotFeedbackTopic, dds::RobotFeedbackReaderQos());
+    if (!plans.ok() || !control.ok() || !references.ok() || !feedback.ok()) throw std::runtime_error("endpoints");
+    return Service{std::move(participant).value(), std::move(plans).value(), std::move(control).value(),
+                   std::move(references).value(), std::move(feedback).value()};
+  }
+};
+
+struct Execution {
+  std::string robot_id;
+  std::string execution_id = "execution-1";
+  std::uint64_t seq = 0;
+};
+
+void SendPlanAndStart(Service& service, const Execution& execution, const TrackedPlan& plan) {
+  ASSERT_FALSE(service.plans.Write({execution.execution_id, execution.robot_id, "plan-1", dds::NowNs(), plan}));
+  ASSERT_FALSE(service.control.Write(
+      {execution.robot_id, execution.execution_id, dds::ExecutionCommand::kStart, 1, dds::NowNs()}));
+}
+
+void SendReference(Service& service, Execution& execution, const ReferenceClock& clock) {
+  ASSERT_FALSE(service.references.Write(
+      {execution.robot_id, execution.execution_id, "plan-1", ++execution.seq, dds::NowNs(), clock}));
+}
+
+std::vector<dds::RobotFeedbackMessage> TakeFeedback(Service& service) {
+  auto taken = service.feedback.Take();
+  return taken.ok() ? std::move(taken).value() : std::vector<dds::RobotFeedbackMessage>{};
+}
+
+bool WaitFor(const std::function<bool()>& condition, double timeout_s) {
+  const Clock::time_point start = Clock::now();
+  while (SecondsSince(start) < timeout_s) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return condition();
+}
+
+struct RobotProcess {
+  std::filesystem::path log;
+  std::optional<ChildProcess> child;
+};
+
+RobotProcess StartRobot(const std::string& scenario, const std::string& robot_id, std::uint32_t domain_id,
+                        const std::filesystem::path& directory) {
+  RobotProcess robot{directory / (robot_id + ".jsonl"), std::nullopt};
+  robot.child = ChildProcess::Start({VSPLAN_ROBOT_PATH, "--sim", ScenarioPath(scenario).string(), "--robot-id",
+                                     robot_id, "--domain-id", std::to_string(domain_id), "--dds-loopback", "--log",
+                                     robot.log.string(), "--ros-topic", "none"});
+  return robot;
+}
+
+TrackedPlan PlanOf(const std::string& scenario_name) {
+  const api::Scenario scenario = LoadScenario(scenario_name);
+  const PlannedScenario planned = PlanScenario(scenario, PlannerMethod::kMaxMin);
+  return MakeTrackedPlan(planned.run.plan, planned.run.scene, planned.run.constraints);
+}
+
+// Streams the clock of (42) at the rate until `done` says so or timeout_s;
+// calls `on_feedback` for every feedback sample.
+void Stream(Service& service, Execution& execution, double lambda1, double timeout_s,
+            const std::function<bool(const dds::RobotFeedbackMessage&)>& done) {
+  const Clock::time_point start = Clock::now();
+  for (int k = 0; SecondsSince(start) < timeout_s; ++k) {
+    SendReference(service, execution, ClockAt(k / kRateHz, lambda1, 2.0));
+    for (const dds::RobotFeedbackMessage& f : TakeFeedback(service))
+      if (f.robot_id == execution.robot_id && done(f)) return;
+    std::this_thread::sleep_until(start + std::chrono::microseconds(static_cast<long>((k + 1) * 1e6 / kRateHz)));
+  }
+}
+
+TEST(RobotDdsTest, LateJoiningRobotTracksAStreamedPlanToTheDesiredView) {
+  constexpr std::uint32_t kDomain = 41;
+  const std::filesystem::path directory = TemporaryDirectory("dds-track");
+  Service service = Service::Create(kDomain);
+  Execution execution{"dds_robot_1"};
+  // The plan and the start are published before the robot exists.
+  SendPlanAndStart(service, execution, PlanOf("pinhole-dice-obstacle"));
+  RobotProcess robot = StartRobot("pinhole-dice-obstacle", execution.robot_id, kDomain, directory);
+  ASSERT_TRUE(robot.child.has_value());
+  ASSERT_TRUE(WaitFor([&] { return service.feedback.MatchedWriters() > 0 && service.references.MatchedReaders() > 0; },
+                      kDiscoveryTimeoutS));
+  std::optional<RobotState> last;
+  std::size_t features = 0;
+  Stream(service, execution, 1.0, 60.0, [&](const dds::RobotFeedbackMessage& f) {
+    last = f.state;
+    features = f.features.size();
+    return IsFinalState(f.state);
+  });
+  ASSERT_TRUE(last.has_value());
+  EXPECT_EQ(*last, RobotState::kConverged) << RobotStateName(*last);
+  EXPECT_EQ(features, LoadScenario("pinhole-dice-obstacle").scene.points_initial_m.size());
+  robot.child->Signal(SIGTERM);
+  EXPECT_EQ(robot.child->Wait(10.0), std::optional<int>(0));
+  const Judgement j = JudgeLog(LoadScenario("pinhole-dice-obstacle"), ReadLog(robot.log));
+  EXPECT_TRUE(j.every_feature_in_image) << j.first_violation;
+  EXPECT_TRUE(j.obstacles_clear) << j.first_violation;
+  EXPECT_LE(j.final_image_error_px, j.image_tolerance_px);
+  RecordProperty("final_image_error_px", std::to_string(j.final_image_error_px));
+}
+
+// Tracking, then references stop (the service vanished or stalled): zero
+// twist and watchdog after --watchdog-periods (3 x 10 ms).
+TEST(RobotDdsTest, WatchdogStopsTheRobotWhenReferencesStop) {
+  constexpr std::uint32_t kDomain = 42;
+  const std::filesystem::path directory = TemporaryDirectory("dds-watchdog");
+  Service service = Service::Create(kDomain);
+  Execution execution{"dds_robot_2"};
+  RobotProcess robot = StartRobot("pinhole-visibility", execution.robot_id, kDomain, directory);
+  ASSERT_TRUE(WaitFor([&] { return service.feedback.MatchedWriters() > 0 && service.references.MatchedReaders() > 0; },
+                      kDiscoveryTimeoutS));
+  SendPlanAndStart(service, execution, PlanOf("pinhole-visibility"));
+  bool tracking = false;
+  Stream(service, execution, 0.5, 10.0, [&](const dds::RobotFeedbackMessage& f) {
+    tracking = tracking || f.state == RobotState::kTracking;
+    return tracking && f.seq > 0;
+  });
+  ASSERT_TRUE(tracking);
+  // A few more tracking periods, then silence.
+  Stream(service, execution, 0.5, 0.2, [](const dds::RobotFeedbackMessage&) { return false; });
+  const Clock::time_point last_reference = Clock::now();
+  std::optional<double> tripped_after_s;
+  std::vector<dds::RobotFeedbackMessage> after;
+  WaitFor(
+      [&] {
+        for (dds::RobotFeedbackMessage& f : TakeFeedback(service)) {
+          if (f.state == RobotState::kWatchdog && !tripped_after_s) tripped_after_s = SecondsSince(last_reference);
+          if (tripped_after_s) after.push_back(std::move(f));
+        }
+        return after.size() >= 10;
+      },
+      5.0);
+  ASSERT_TRUE(tripped_after_s.has_value());
+  // 30 ms of deadline plus at most a period and the delivery; generous for a
+  // loaded machine.
+  EXPECT_LT(*tripped_after_s, 0.2);
+  RecordProperty("watchdog_after_ms", std::to_string(1000 * *tripped_after_s));
+  for (const dds::RobotFeedbackMessage& f : after) {
+    EXPECT_EQ(f.state, RobotState::kWatchdog);
+    EXPECT_TRUE(f.twist.IsZero());
+  }
+}
+
+// ABORT while tracking: zero twist and aborted from the next period on.
+TEST(RobotDdsTest, AbortStopsTheRobotWithinAPeriod) {
+  constexpr std::uint32_t kDomain = 43;
+  const std::filesystem::path directory = TemporaryDirectory("dds-abort");
+  Service service = Service::Create(kDomain);
+  Execution execution{"dds_robot_3"};
+  RobotProcess robot = StartRobot("pinhole-visibility", execution.robot_id, kDomain, directory);
+  ASSERT_TRUE(WaitFor([&] { return service.feedback.MatchedWriters() > 0 && service.references.MatchedReaders() > 0; },
+                      kDiscoveryTimeoutS));
+  SendPlanAndStart(service, execution, PlanOf("pinhole-visibility"));
+  int tracking_samples = 0;
+  Stream(service, execution, 0.5, 10.0, [&](const dds::RobotFeedbackMessage& f) {
+    if (f.state == RobotState::kTracking) ++tracking_samples;
+    return tracking_samples >= 20;
+  });
+  ASSERT_GE(tracking_samples, 20);
+  ASSERT_FALSE(service.control.Write(
+      {execution.robot_id, execution.execution_id, dds::ExecutionCommand::kAbort, 2, dds::NowNs()}));
+  const Clock::time_point aborted_at = Clock::now();
+  std::optional<double> stopped_after_s;
+  std::vector<dds::RobotFeedbackMessage> after;
+  Stream(service, execution, 0.5, 5.0, [&](const dds::RobotFeedbackMessage& f) {
+    if (f.state == RobotState::kAborted && !stopped_after_s) stopped_after_s = SecondsSince(aborted_at);
+    if (stopped_after_s) after.push_back(f);
+    return after.size() >= 10;
+  });
+  ASSERT_TRUE(stopped_after_s.has_value());
+  EXPECT_LT(*stopped_after_s, 0.1);
+  RecordProperty("aborted_after_ms", std::to_string(1000 * *stopped_after_s));
+  for (const dds::RobotFeedbackMessage& f : after) {
+    EXPECT_EQ(f.state, RobotState::kAborted);
+    EXPECT_TRUE(f.twist.IsZero());
+  }
+}
+
+// The robot process dies: the service's feedback reader sees its writer's
+// liveliness lost within the lease (1 s).
+TEST(RobotDdsTest, ServiceNoticesTheRobotVanishing) {
+  constexpr std::uint32_t kDomain = 44;
+  const std::filesystem::path directory = TemporaryDirectory("dds-liveliness");
+  Service service = Service::Create(kDomain);
+  RobotProcess robot = StartRobot("pinhole-visibility", "dds_robot_4", kDomain, directory);
+  ASSERT_TRUE(WaitFor([&] { return service.feedback.Liveliness().alive == 1; }, kDiscoveryTimeoutS));
+  robot.child->Signal(SIGKILL);
+  robot.child->Wait(5.0);
+  const Clock::time_point killed = Clock::now();
+  ASSERT_TRUE(WaitFor([&] { return service.feedback.Liveliness().alive == 0; }, 3.0 * dds::kLivelinessLeaseS));
+  RecordProperty("liveliness_lost_after_ms", std::to_string(1000 * SecondsSince(killed)));
+  EXPECT_LT(SecondsSince(killed), 2.0 * dds::kLivelinessLeaseS);
+}
+
+// A service offering references every 50 ms cannot serve a robot whose
+// watchdog is 30 ms: DDS refuses the match (offered deadline > requested).
+TEST(RobotDdsTest, ReferencesSlowerThanTheWatchdogAreRefusedByTheDeadlineQos) {
+  constexpr std::uint32_t kDomain = 45;
+  const std::filesystem::path directory = TemporaryDirectory("dds-deadline");
+  Service service = Service::Create(kDomain, 20.0);
+  RobotProcess robot = StartRobot("pinhole-visibility", "dds_robot_5", kDomain, directory);
+  ASSERT_TRUE(WaitFor([&] { return service.feedback.MatchedWriters() > 0; }, kDiscoveryTimeoutS));
+  EXPECT_TRUE(WaitFor([&] { return service.references.OfferedIncompatibleQosTotal() > 0; }, 5.0));
+  EXPECT_EQ(service.references.MatchedReaders(), 0);
+}
+
+}  // namespace
+}  // namespace vsplan::robot_test
