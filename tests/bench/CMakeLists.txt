@@ -12,3 +12,14 @@ add_executable(vsplan_planning_bench planning_bench.cc)
 target_link_libraries(vsplan_planning_bench PRIVATE vsplan::api vsplan::core benchmark::benchmark vsplan_warnings)
 target_compile_definitions(vsplan_planning_bench PRIVATE
   VSPLAN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/tests/data/scenarios")
+
+# The robot's control step (Google Benchmark); ViSP's peer is tests/bench/visp_peer.
+add_executable(vsplan_control_bench control_bench.cc)
+target_link_libraries(vsplan_control_bench PRIVATE vsplan::core benchmark::benchmark vsplan_warnings)
+add_subdirectory(visp_peer)
+
+# Reference publication to reception over loopback DDS (two processes; dds_latency.sh runs it beside ddsperf).
+if(TARGET vsplan_dds)
+  add_executable(vsplan_dds_latency dds_latency.cc)
+  target_link_libraries(vsplan_dds_latency PRIVATE vsplan::dds vsplan_warnings)
+endif()

@@ -82,7 +82,23 @@ DdsResult<Reader<Message>> Reader<Message>::Create(const Participant& participan
   Reader result;
   result.topic_ = std::move(topic).value();
   result.reader_ = Entity(reader);
+  const dds_entity_t condition = dds_create_readcondition(reader, DDS_ANY_STATE);
+  if (condition < 0) return MakeDdsError("dds_create_readcondition", condition);
+  result.condition_ = Entity(condition);
+  const dds_entity_t waitset = dds_create_waitset(participant.handle());
+  if (waitset < 0) return MakeDdsError("dds_create_waitset", waitset);
+  result.waitset_ = Entity(waitset);
+  if (const dds_return_t attached = dds_waitset_attach(waitset, condition, 0); attached < 0)
+    return MakeDdsError("dds_waitset_attach", attached);
   return result;
+}
+
+template <class Message>
+DdsResult<bool> Reader<Message>::WaitForData(double timeout_s) {
+  const dds_return_t triggered =
+      dds_waitset_wait(waitset_.get(), nullptr, 0, static_cast<dds_duration_t>(timeout_s * 1e9));
+  if (triggered < 0) return MakeDdsError("dds_waitset_wait", triggered);
+  return triggered > 0;
 }
 
 template <class Message>

@@ -54,7 +54,10 @@ class Reader {
   // Takes up to `max` samples, oldest first; samples that are not data
   // (disposals) are skipped, samples that do not decode to a valid message
   // (a malformed plan, say) are dropped and counted in rejected().
-  DdsResult<std::vector<Message>> Take(std::size_t max = 64);
+  DdsResult<std::vector<Message>> Take(std::size_t max = 16);
+  // Blocks until a sample is available or timeout_s passed: true when data
+  // is there (a waitset on a read condition, no polling).
+  DdsResult<bool> WaitForData(double timeout_s);
   int MatchedWriters() const;
   LivelinessCounts Liveliness() const;
   std::uint32_t RequestedDeadlineMissedTotal() const;
@@ -65,6 +68,8 @@ class Reader {
   Reader() = default;
   Entity topic_;
   Entity reader_;
+  Entity condition_;  // read condition on any sample, for WaitForData
+  Entity waitset_;
   std::uint64_t rejected_ = 0;
 };
 

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Reference publication to reception over loopback DDS (vsplan_dds_latency:
+# the contract's TrackingReference with its QoS, two processes), measured two
+# ways — one-way from the stamps (same host clock) and half the round trip of
+# a reference answered by a RobotFeedback — beside Cyclone's ddsperf ping/pong
+# (reliable, keep last 1, 128-byte KS samples, waitset; half its round trip)
+# in the same run, at 1 kHz and at the robot's 100 Hz. Loopback only: the
+# tools apply deploy/cyclonedds-loopback.xml (ours in code, ddsperf through
+# CYCLONEDDS_URI); domains 90-95.
+#   bash tests/bench/dds_latency.sh [BUILD_DIR]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="${1:-$root/build}"
+bench="$build/tests/bench/vsplan_dds_latency"
+export CYCLONEDDS_URI="file://$root/deploy/cyclonedds-loopback.xml"
+
+run_vsplan() {  # domain count rate
+  "$bench" sub "$1" "$2" "$3" > "$tmp/sub.json" &
+  local sub=$!
+  sleep 0.3
+  "$bench" pub "$1" "$2" "$3"
+  wait "$sub"
+  echo "vsplan TrackingReference at $3 Hz: $(cat "$tmp/sub.json")"
+  "$bench" pong "$(( $1 + 10 ))" "$2" "$3" &
+  local pong=$!
+  sleep 0.3
+  echo "vsplan TrackingReference at $3 Hz: $("$bench" ping "$(( $1 + 10 ))" "$2" "$3")"
+  wait "$pong"
+}
+
+run_ddsperf() {  # domain seconds rate
+  ddsperf -D "$(( $2 + 2 ))" -i "$1" pong waitset > /dev/null 2>&1 &
+  local pong=$!
+  sleep 0.5
+  ddsperf -D "$2" -i "$1" ping "$3Hz" size 128 waitset > "$tmp/ping.txt" 2>&1 || true
+  kill "$pong" 2> /dev/null || true
+  wait "$pong" 2> /dev/null || true
+  # The per-second lines after the first (discovery): the median of their
+  # round-trip percentiles, in us.
+  python3 - "$tmp/ping.txt" "$3" <<'PY'
+import re, statistics, sys
+lines = [l for l in open(sys.argv[1]) if " 50% " in l][1:]
+p50 = statistics.median(float(re.search(r" 50% ([0-9.]+)us", l).group(1)) for l in lines)
+p99 = statistics.median(float(re.search(r" 99% ([0-9.]+)us", l).group(1)) for l in lines)
+print(f"ddsperf ping/pong at {sys.argv[2]} Hz: round trip p50 {p50:.1f} us, p99 {p99:.1f} us "
+      f"(median of {len(lines)} per-second figures); one-way p50 {p50 / 2:.1f} us, p99 {p99 / 2:.1f} us")
+PY
+}
+
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+run_vsplan 90 5000 1000
+run_ddsperf 91 5 1000
+run_vsplan 92 1000 100
+run_ddsperf 93 10 100
