@@ -6,7 +6,7 @@
 # (reliable, keep last 1, 128-byte KS samples, waitset; half its round trip)
 # in the same run, at 1 kHz and at the robot's 100 Hz. Loopback only: the
 # tools apply deploy/cyclonedds-loopback.xml (ours in code, ddsperf through
-# CYCLONEDDS_URI); domains 90-95.
+# CYCLONEDDS_URI); domains 90-93 and 100-102.
 #   bash tests/bench/dds_latency.sh [BUILD_DIR]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
