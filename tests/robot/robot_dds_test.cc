@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <thread>
@@ -231,19 +232,29 @@ TEST(RobotDdsTest, AbortStopsTheRobotWithinAPeriod) {
 }
 
 // The robot process dies: the service's feedback reader sees its writer's
-// liveliness lost within the lease (1 s).
+// liveliness lost within the lease (1 s), and the robot's feedback instance
+// left without writers (what tells the service which robot is lost).
 TEST(RobotDdsTest, ServiceNoticesTheRobotVanishing) {
   constexpr std::uint32_t kDomain = 44;
   const std::filesystem::path directory = TemporaryDirectory("dds-liveliness");
   Service service = Service::Create(kDomain);
   RobotProcess robot = StartRobot("pinhole-visibility", "dds_robot_4", kDomain, directory);
   ASSERT_TRUE(WaitFor([&] { return service.feedback.Liveliness().alive == 1; }, kDiscoveryTimeoutS));
+  // The robot is running: its feedback arrives.
+  ASSERT_TRUE(WaitFor([&] { return !TakeFeedback(service).empty(); }, kDiscoveryTimeoutS));
   robot.child->Signal(SIGKILL);
   robot.child->Wait(5.0);
   const Clock::time_point killed = Clock::now();
   ASSERT_TRUE(WaitFor([&] { return service.feedback.Liveliness().alive == 0; }, 3.0 * dds::kLivelinessLeaseS));
   RecordProperty("liveliness_lost_after_ms", std::to_string(1000 * SecondsSince(killed)));
   EXPECT_LT(SecondsSince(killed), 2.0 * dds::kLivelinessLeaseS);
+  std::vector<std::string> gone;
+  EXPECT_TRUE(WaitFor(
+      [&] {
+        service.feedback.Take(16, &gone);
+        return std::find(gone.begin(), gone.end(), "dds_robot_4") != gone.end();
+      },
+      2.0));
 }
 
 // A service offering references every 50 ms cannot serve a robot whose

@@ -102,7 +102,7 @@ DdsResult<bool> Reader<Message>::WaitForData(double timeout_s) {
 }
 
 template <class Message>
-DdsResult<std::vector<Message>> Reader<Message>::Take(std::size_t max) {
+DdsResult<std::vector<Message>> Reader<Message>::Take(std::size_t max, std::vector<std::string>* gone_keys) {
   using Codec = internal::SampleCodec<Message>;
   std::vector<void*> samples(max, nullptr);  // null: Cyclone lends its own buffers
   std::vector<dds_sample_info_t> infos(max);
@@ -110,8 +110,12 @@ DdsResult<std::vector<Message>> Reader<Message>::Take(std::size_t max) {
   if (taken < 0) return MakeDdsError("dds_take", taken);
   std::vector<Message> messages;
   for (dds_return_t i = 0; i < taken; ++i) {
+    const auto& sample = *static_cast<const typename Codec::Sample*>(samples[i]);
+    // The instance state rides on the data still unread when it changed,
+    // or on an invalid sample (only its key fields set) when none was.
+    if (gone_keys && infos[i].instance_state != DDS_IST_ALIVE) gone_keys->push_back(Codec::Key(sample));
     if (!infos[i].valid_data) continue;
-    std::optional<Message> message = Codec::Decode(*static_cast<const typename Codec::Sample*>(samples[i]));
+    std::optional<Message> message = Codec::Decode(sample);
     if (message) {
       messages.push_back(std::move(*message));
     } else {

@@ -7,7 +7,9 @@
 // into the Encoded object's own storage (nothing is copied twice, nothing is
 // freed by Cyclone: _release = false); it must not be moved once encoded.
 // Decode validates what it reads (a plan's camera and trajectory) and
-// returns nullopt for a sample that is not a valid message.
+// returns nullopt for a sample that is not a valid message. Key reads the
+// key field alone (all an invalid sample carries): execution_id for a plan,
+// robot_id for the others, "" for the keyless ROS 2 type.
 
 #include <dds/dds.h>
 
@@ -39,6 +41,7 @@ struct SampleCodec<TrackingPlanMessage> {
   };
   static void Encode(const TrackingPlanMessage& message, Encoded* encoded);
   static std::optional<TrackingPlanMessage> Decode(const Sample& sample);
+  static std::string Key(const Sample& sample) { return sample.execution_id ? sample.execution_id : ""; }
 };
 
 template <>
@@ -51,6 +54,7 @@ struct SampleCodec<TrackingReferenceMessage> {
   };
   static void Encode(const TrackingReferenceMessage& message, Encoded* encoded);
   static std::optional<TrackingReferenceMessage> Decode(const Sample& sample);
+  static std::string Key(const Sample& sample) { return sample.robot_id ? sample.robot_id : ""; }
 };
 
 template <>
@@ -64,6 +68,7 @@ struct SampleCodec<RobotFeedbackMessage> {
   };
   static void Encode(const RobotFeedbackMessage& message, Encoded* encoded);
   static std::optional<RobotFeedbackMessage> Decode(const Sample& sample);
+  static std::string Key(const Sample& sample) { return sample.robot_id ? sample.robot_id : ""; }
 };
 
 template <>
@@ -76,6 +81,7 @@ struct SampleCodec<ExecutionControlMessage> {
   };
   static void Encode(const ExecutionControlMessage& message, Encoded* encoded);
   static std::optional<ExecutionControlMessage> Decode(const Sample& sample);
+  static std::string Key(const Sample& sample) { return sample.robot_id ? sample.robot_id : ""; }
 };
 
 template <>
@@ -88,6 +94,7 @@ struct SampleCodec<Ros2TwistStamped> {
   };
   static void Encode(const Ros2TwistStamped& message, Encoded* encoded);
   static std::optional<Ros2TwistStamped> Decode(const Sample& sample);
+  static std::string Key(const Sample&) { return ""; }
 };
 
 }  // namespace vsplan::dds::internal

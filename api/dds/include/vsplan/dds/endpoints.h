@@ -51,10 +51,15 @@ class Reader {
  public:
   static DdsResult<Reader> Create(const Participant& participant, const std::string& topic_name, const QosProfile& qos);
 
-  // Takes up to `max` samples, oldest first; samples that are not data
-  // (disposals) are skipped, samples that do not decode to a valid message
-  // (a malformed plan, say) are dropped and counted in rejected().
-  DdsResult<std::vector<Message>> Take(std::size_t max = 16);
+  // Takes up to `max` samples, oldest first; samples that do not decode to a
+  // valid message (a malformed plan, say) are dropped and counted in
+  // rejected(). Samples that are not data say that an instance is no longer
+  // alive (disposed, or its writers gone: a robot process that vanished
+  // leaves its robot_id's feedback instance without writers once the
+  // liveliness lease expires). The keys of the samples (data or not) whose
+  // instance is no longer alive go to `gone_keys` when given, possibly more
+  // than once.
+  DdsResult<std::vector<Message>> Take(std::size_t max = 16, std::vector<std::string>* gone_keys = nullptr);
   // Blocks until a sample is available or timeout_s passed: true when data
   // is there (a waitset on a read condition, no polling).
   DdsResult<bool> WaitForData(double timeout_s);
