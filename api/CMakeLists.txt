@@ -11,6 +11,7 @@ add_library(vsplan_api
   src/estimate_codec.cc
   src/plan_conversion.cc
   src/plan_codec.cc
+  src/tracked_plan_codec.cc
 )
 add_library(vsplan::api ALIAS vsplan_api)
 target_include_directories(vsplan_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -22,3 +23,8 @@ add_library(vsplan_plot plot/src/plan_plot.cc)
 add_library(vsplan::plot ALIAS vsplan_plot)
 target_include_directories(vsplan_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/plot/include)
 target_link_libraries(vsplan_plot PUBLIC nlohmann_json::nlohmann_json PRIVATE Eigen3::Eigen vsplan_warnings)
+
+# The DDS contract with the robots (Cyclone DDS); not part of the fuzz build.
+if(NOT VSPLAN_FUZZ)
+  add_subdirectory(dds)
+endif()
