@@ -28,7 +28,7 @@ add_library(vsplan_service STATIC
   src/http_service.cc
 )
 target_include_directories(vsplan_service PUBLIC src)
-target_link_libraries(vsplan_service PUBLIC vsplan::api vsplan::core PkgConfig::HTTPLIB Threads::Threads
+target_link_libraries(vsplan_service PUBLIC vsplan::api vsplan::plot vsplan::core PkgConfig::HTTPLIB Threads::Threads
   nlohmann_json::nlohmann_json PRIVATE vsplan_warnings)
 add_executable(vsplan-server src/main.cc)
 target_link_libraries(vsplan-server PRIVATE vsplan_service vsplan_warnings)

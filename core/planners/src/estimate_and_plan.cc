@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "elapsed_time.h"
 #include "vsplan/core/planners/plan_camera_motion.h"
 
 namespace vsplan {
@@ -57,20 +58,19 @@ PlanningScene MakePlanningScene(const EstimationProblem& problem, const Relative
 
 Result<PlanningRun> EstimateAndPlan(const EstimationProblem& problem, const PlanConstraints& constraints,
                                     const PlannerOptions& options, const EstimationOptions& estimation_options) {
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point start = Clock::now();
+  const SteadyClock::time_point start = SteadyClock::now();
   // time_limit_ms is the budget of the whole call: estimation stops at the
   // deadline (pose_estimation.h) and the planner gets what is left.
-  const Clock::time_point deadline =
-      start + std::chrono::duration_cast<Clock::duration>(
+  const SteadyClock::time_point deadline =
+      start + std::chrono::duration_cast<SteadyClock::duration>(
                   std::chrono::duration<double, std::milli>(std::min(options.time_limit_ms, kMaxTimeLimitMs)));
   EstimationOptions bounded = estimation_options;
   if (!bounded.deadline || *bounded.deadline > deadline) bounded.deadline = deadline;
   Result<RelativePoseEstimate> estimate = EstimateRelativePose(problem, bounded);
-  const double estimation_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  const double estimation_ms = MillisecondsSince(start);
   if (!estimate) {
     Error error = estimate.error();
-    if (Clock::now() >= deadline && error.field.empty())
+    if (SteadyClock::now() >= deadline && error.field.empty())
       error.message += " (estimation stopped at the time limit of " + std::to_string(options.time_limit_ms) + " ms)";
     return error;
   }
