@@ -38,6 +38,7 @@ TIME_LIMIT_TOLERANCE = 0.20    # time_limit_ms honoured within 20 %
 REFUSAL_MS = 100.0             # a limit refused before the bytes are read
 ANSWER_TIMEOUT_S = 30.0        # every wait of this file is bounded by this
 SOAK_RSS_GROWTH = 0.10         # RSS after warm-up grows less than this
+SOAK_PLAN_STORE = 200          # plans the soak's server keeps (full after ~10 s)
 
 # A client's sent bytes an early answer can find still in loopback socket
 # buffers (Linux autotunes them to a few MiB) beyond the 1 MiB body limit.
@@ -765,8 +766,11 @@ def test_memory(arguments, results, requests):
         results.figure("memory.million_header_fields", {"status": status_of(answer), "bytes_sent_before_answer": sent,
                                                         "head_bytes": len(fields), "seconds": round(seconds, 3),
                                                         "server_rss_growth_mb": round(rss_growth_mb, 1)})
-        results.expect(status_of(answer) == 431 and sent < (1 << 20),
-                       "1 M header fields (%.1f MB): 431 after %d bytes" % (len(fields) / 1e6, sent))
+        # As for bodies, what was sent includes what loopback buffers took
+        # in; the server's RSS shows what it read.
+        results.expect(status_of(answer) == 431 and sent < LOOPBACK_BUFFERED_BYTES and rss_growth_mb < 5.0,
+                       "1 M header fields (%.1f MB): 431 after %d bytes sent, server +%.1f MB" %
+                       (len(fields) / 1e6, sent, rss_growth_mb))
     finally:
         server.stop()
     server = Server(arguments.server, ["--worker-memory-bytes", str(100 * 1000 * 1000)])
@@ -864,7 +868,7 @@ function done(summary, latency, requests)
   for status, count in pairs(total) do table.insert(parts, string.format('"%%d": %%d', status, count)) end
   io.write(string.format('SOAK {"statuses": {%%s}, "requests": %%d, "errors": %%d, "timeouts": %%d, ' ..
                          '"p50_ms": %%.2f, "p99_ms": %%.2f}\n', table.concat(parts, ", "), summary.requests,
-                         summary.errors.connect + summary.errors.read + summary.errors.write + summary.errors.status,
+                         summary.errors.connect + summary.errors.read + summary.errors.write,
                          summary.errors.timeout, latency:percentile(50) / 1000, latency:percentile(99) / 1000))
 end
 """
@@ -889,8 +893,12 @@ def soak_bodies(requests):
 
 
 def test_soak(arguments, results, requests):
-    """A wrk mix for arguments.soak_seconds: zero 5xx, flat RSS, consistent metrics."""
-    server = Server(arguments.server)
+    """A wrk mix for arguments.soak_seconds: zero 5xx, flat RSS, consistent metrics.
+
+    The plan store is capped at SOAK_PLAN_STORE plans so that it is full
+    within the warm-up: the RSS growth after it then measures leaks, not the
+    store filling to its (bounded) capacity."""
+    server = Server(arguments.server, ["--plan-store-size", str(SOAK_PLAN_STORE)])
     work = tempfile.mkdtemp()
     bodies_path = os.path.join(work, "bodies.txt")
     with open(bodies_path, "w") as file:
@@ -936,7 +944,8 @@ def test_soak(arguments, results, requests):
                                 if warm else None, "rss_mb_end": round(warm[-1] / 1024.0, 1) if warm else None,
                                 "rss_growth": round(growth, 4)})
         results.expect(wrk_5xx == 0 and fives == 0, "zero 5xx (wrk %d, server %d)" % (wrk_5xx, fives))
-        results.expect(soak["errors"] == 0 and soak["timeouts"] == 0, "no socket errors or timeouts in wrk")
+        results.expect(soak["errors"] == 0 and soak["timeouts"] == 0, "no connect, read or write errors or timeouts "
+                       "in wrk (%d, %d)" % (soak["errors"], soak["timeouts"]))
         results.expect(growth < SOAK_RSS_GROWTH, "RSS grew %.1f %% after warm-up (< %.0f %%)" %
                        (100 * growth, 100 * SOAK_RSS_GROWTH))
         results.expect(soak["requests"] <= served <= soak["requests"] + arguments.soak_connections,
