@@ -94,6 +94,7 @@ int RunPlanningWorker(int fd, std::size_t memory_limit_bytes) {
   }
   std::string request;
   while (ReadFrame(fd, &request) == FrameStatus::kOk) {
+    if (WriteFrame(fd, "") != FrameStatus::kOk) break;  // taken (see the header)
     if (WriteFrame(fd, AnswerPlanRequest(request)) != FrameStatus::kOk) break;
   }
   ::close(fd);

@@ -7,6 +7,9 @@
 // only.
 //
 // Request frame:  "<time budget in ms>\n<request JSON text>"
+// Taken frame:    an empty frame, sent as soon as the request is read: a
+//                 worker that dies before it has not started the request,
+//                 which the server may then give to another worker.
 // Response frame: "<header JSON>\n<plan JSON text>" with the header
 //                   {"ok": true, "status": s, "certified": b, "method": m,
 //                    "planning_ms": p, "margins": {...}, "binding": {...} | null}

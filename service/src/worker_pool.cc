@@ -35,6 +35,17 @@ bool LooksDead(int fd) {
   return ::poll(&descriptor, 1, 0) != 0;
 }
 
+// Writes the request and reads the worker's empty "taken" frame
+// (planning_worker.h).
+FrameStatus SendAndAwaitTaken(int fd, const std::string& request, std::chrono::steady_clock::time_point deadline) {
+  const FrameStatus written = WriteFrame(fd, request);
+  if (written != FrameStatus::kOk) return written;
+  std::string taken;
+  const FrameStatus read = ReadFrame(fd, &taken, deadline);
+  if (read == FrameStatus::kOk && !taken.empty()) return FrameStatus::kError;
+  return read;
+}
+
 }  // namespace
 
 WorkerPool::WorkerPool(std::string executable, int count, std::size_t memory_limit_bytes)
@@ -191,8 +202,18 @@ WorkerPool::Send WorkerPool::SendToIdleWorker(const std::string& request, bool h
                                               Worker** worker) {
   *worker = AcquireIdle(heavy, deadline);
   if (*worker == nullptr) return Send::kNoWorker;
-  if (WriteFrame((*worker)->fd, request) == FrameStatus::kOk) return Send::kSent;
-  // The worker died before it read the request: nothing was started.
+  switch (SendAndAwaitTaken((*worker)->fd, request, deadline)) {
+    case FrameStatus::kOk:
+      return Send::kSent;
+    case FrameStatus::kTimeout:
+      return Send::kUnconfirmed;  // answered as a timeout, like a late answer
+    case FrameStatus::kClosed:
+    case FrameStatus::kError:
+      break;
+  }
+  // The worker died before it took the request (a kill between the
+  // liveness check and the write, or before its acknowledgement): nothing
+  // was started.
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     Retire(*worker);
@@ -217,7 +238,8 @@ WorkerPool::Outcome WorkerPool::Call(const std::string& request, bool heavy, Clo
   }
   if (sent == Send::kNoWorker) return Outcome::kTimeout;
   if (sent == Send::kWorkerGone) return Outcome::kCrashed;
-  const FrameStatus status = ReadFrame(worker->fd, response, deadline);
+  const FrameStatus status =
+      sent == Send::kUnconfirmed ? FrameStatus::kTimeout : ReadFrame(worker->fd, response, deadline);
   if (status == FrameStatus::kOk) {
     Release(worker);
     return Outcome::kAnswered;

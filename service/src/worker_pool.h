@@ -11,7 +11,8 @@
 // only live workers. A worker is checked once more when it is handed a
 // request (a dead one's socket reads as hung up) and replaced then; a
 // request whose worker turns out dead before it took the request (the write
-// fails) is sent once to another worker.
+// fails, or the socket closes before the worker's "taken" frame,
+// planning_worker.h) is sent once to another worker.
 //
 // Fairness: requests wait for a worker in arrival order, except that heavy
 // requests (the caller's judgement: long time limits, many features) never
@@ -76,7 +77,9 @@ class WorkerPool {
     // so it is never signalled again.
     bool exited = false;
   };
-  enum class Send { kSent, kWorkerGone, kNoWorker };
+  // kSent: the worker took the request; kUnconfirmed: sent, but the deadline
+  // passed before the worker said it took it (treated as a timeout).
+  enum class Send { kSent, kUnconfirmed, kWorkerGone, kNoWorker };
 
   void Spawn(Worker* worker);
   void Retire(Worker* worker);
