@@ -43,6 +43,7 @@ SOAK_PLAN_STORE = 200          # plans the soak's server keeps (full after ~10 s
 # A client's sent bytes an early answer can find still in loopback socket
 # buffers (Linux autotunes them to a few MiB) beyond the 1 MiB body limit.
 LOOPBACK_BUFFERED_BYTES = 16 << 20
+BODIES_RSS_GROWTH_MB = 64.0    # the body attacks send 350 MiB in all
 
 HEAVY_WINDOW_S = 5.0          # the good client plans this long beside two heavy ones
 
@@ -479,7 +480,11 @@ def test_bodies(arguments, results, requests):
         after = server.metrics()
         rss_growth_mb = (server.rss_kb() - rss_before_kb) / 1024.0
         results.figure("bodies.rss_growth_mb", round(rss_growth_mb, 1))
-        results.expect(rss_growth_mb < 20.0, "the server and workers grew < 20 MB (%.1f MB)" % rss_growth_mb)
+        # Bounded, not proportional to what was sent (350 MiB here; the old
+        # server grew by 877 MB): freed receive buffers that malloc keeps and
+        # first-touched pages vary from run to run (1 to 21 MB measured).
+        results.expect(rss_growth_mb < BODIES_RSS_GROWTH_MB, "the server and workers grew < %.0f MB (%.1f MB)" %
+                       (BODIES_RSS_GROWTH_MB, rss_growth_mb))
         restarts = after.get("vsplan_worker_restarts_total", 0) - before.get("vsplan_worker_restarts_total", 0)
         results.figure("bodies.worker_restarts", restarts)
         results.expect(restarts == 0, "no worker was restarted")
