@@ -24,6 +24,9 @@ vsplan_add_test_folder(api vsplan::api vsplan::plot vsplan::core_internal)
 if(TARGET vsplan_api_tests)
   add_dependencies(vsplan_api_tests vsplan)
 endif()
+if(TARGET vsplan_service)
+  vsplan_add_test_folder(service vsplan_service)
+endif()
 
 # The core layering, enforced by the build.
 add_subdirectory(layering)
@@ -35,6 +38,9 @@ add_subdirectory(ros2)
 
 # The API contract: the real vsplan-server against api/openapi.yaml.
 add_subdirectory(contract)
+
+# The server under hostile clients, each attack with its figure.
+add_subdirectory(robustness)
 
 # The container image (deploy/Dockerfile) built with Podman and run: ~12 min
 # and root. In the README's test command (CI); skip it locally with

@@ -274,6 +274,8 @@ class MaxMinSearch {
       NlpSolveOptions solve_options;
       solve_options.max_iterations = kMaxIpoptIterations;
       solve_options.max_cpu_seconds = remaining_s;
+      solve_options.deadline =
+          start_ + std::chrono::microseconds(static_cast<long long>(std::min(options_.time_limit_ms, 1e12) * 1e3));
       if (round > 0) {
         warm.x(warm.x.size() - 1) = std::min(warm.x(warm.x.size() - 1), s_cap);
         solve_options.warm_start = &warm;

@@ -4,6 +4,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
+#include <chrono>
 #include <mutex>
 #include <string>
 
@@ -17,7 +18,8 @@ namespace {
 // triangle of the Hessian, C-style indices.
 class DenseTnlp : public Ipopt::TNLP {
  public:
-  DenseTnlp(DenseNlp& nlp, const NlpPoint* warm_start) : nlp_(nlp), warm_start_(warm_start) {}
+  DenseTnlp(DenseNlp& nlp, const NlpPoint* warm_start, std::chrono::steady_clock::time_point deadline)
+      : nlp_(nlp), warm_start_(warm_start), deadline_(deadline) {}
 
   const NlpPoint& final_point() const { return final_; }
 
@@ -113,6 +115,19 @@ class DenseTnlp : public Ipopt::TNLP {
     return true;
   }
 
+  // Stops (User_Requested_Stop) before an iteration that, as long as the
+  // last one, would end past the deadline: an iteration costs up to ~0.2 s
+  // at the largest requests, so waiting for the deadline itself would
+  // overrun it by that much.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    const auto now = std::chrono::steady_clock::now();
+    const auto last_iteration = now - last_callback_;
+    last_callback_ = now;
+    return deadline_ == std::chrono::steady_clock::time_point::max() || now + last_iteration < deadline_;
+  }
+
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* z_lower,
                          const Ipopt::Number* z_upper, Ipopt::Index m, const Ipopt::Number*,
                          const Ipopt::Number* lambda, Ipopt::Number, const Ipopt::IpoptData*,
@@ -130,6 +145,9 @@ class DenseTnlp : public Ipopt::TNLP {
 
   DenseNlp& nlp_;
   const NlpPoint* warm_start_;
+  const std::chrono::steady_clock::time_point deadline_;
+  // Ipopt's setup counts as the first iteration.
+  std::chrono::steady_clock::time_point last_callback_ = std::chrono::steady_clock::now();
   NlpPoint final_;
 };
 
@@ -165,6 +183,8 @@ std::string IpoptStatusName(Ipopt::ApplicationReturnStatus status) {
       return "invalid_option";
     case Ipopt::Invalid_Number_Detected:
       return "invalid_number_detected";
+    case Ipopt::Insufficient_Memory:  // what vsplan-server's worker answers 507 for
+      return "insufficient_memory";
     default:
       return "ipopt_error_" + std::to_string(static_cast<int>(status));
   }
@@ -178,6 +198,7 @@ NlpStatus StatusOf(Ipopt::ApplicationReturnStatus status) {
     case Ipopt::Maximum_Iterations_Exceeded:
       return NlpStatus::kIterationLimit;
     case Ipopt::Maximum_CpuTime_Exceeded:
+    case Ipopt::User_Requested_Stop:  // only at the deadline (intermediate_callback)
       return NlpStatus::kTimeLimit;
     case Ipopt::Search_Direction_Becomes_Too_Small:
     case Ipopt::Feasible_Point_Found:
@@ -216,7 +237,7 @@ NlpResult SolveDenseNlp(DenseNlp& nlp, const NlpSolveOptions& options) {
     result.status_name = IpoptStatusName(Ipopt::Invalid_Option);
     return result;
   }
-  auto* tnlp = new DenseTnlp(nlp, options.warm_start);
+  auto* tnlp = new DenseTnlp(nlp, options.warm_start, options.deadline);
   const Ipopt::SmartPtr<Ipopt::TNLP> owned(tnlp);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(owned);
   result.status = StatusOf(status);

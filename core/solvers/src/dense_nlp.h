@@ -12,6 +12,7 @@
 // Infinite bounds are +-1e19, Ipopt's convention.
 
 #include <Eigen/Core>
+#include <chrono>
 #include <string>
 
 namespace vsplan {
@@ -51,6 +52,11 @@ struct NlpSolveOptions {
   double acceptable_tolerance = 1e-4;
   int max_iterations = 100;
   double max_cpu_seconds = 1.0;
+  // Wall-clock end of the solve: Ipopt 3.11 stops only on CPU time, which a
+  // process sharing its core overruns; the solve also stops before an
+  // iteration that, as long as the previous one, would end past this
+  // (kTimeLimit, the last iterate kept).
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   // Start from this point (multipliers included) instead of StartingPoint():
   // a warm start, for a problem that changed little since that point.
   const NlpPoint* warm_start = nullptr;
@@ -60,7 +66,7 @@ struct NlpSolveOptions {
 enum class NlpStatus {
   kSolved,          // converged to the tolerance (or the acceptable one)
   kIterationLimit,  // stopped at max_iterations; the point is the last iterate
-  kTimeLimit,       // stopped at max_cpu_seconds; the point is the last iterate
+  kTimeLimit,       // stopped at max_cpu_seconds or the deadline; the point is the last iterate
   kStalled,         // no further progress (tiny steps, restoration failed); the point is usable
   kFailed,          // no usable point (infeasible, diverging, invalid options or numbers)
 };
