@@ -6,11 +6,13 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "essential.h"
 #include "homography.h"
 #include "model_selection.h"
+#include "residual_covariance.h"
 #include "ransac.h"
 #include "rotation_only.h"
 #include "two_view_geometry.h"
@@ -191,11 +193,38 @@ TEST(Ransac, IterationCountIsTheClosedFormAndNeverOverflows) {
   EXPECT_GT(RansacIterationsNeeded(0.1, 8, 0.999), 0);
 }
 
-TEST(ModelSelection, GricIsTorrsFormula) {
-  // Two residuals of 1 px and 10 px at sigma = 1 for a homography (d = 2, k = 8):
-  // min(1, 4) + min(100, 4) + ln(4) * 2 * 2 + ln(8) * 8.
-  const double expected = 1.0 + 4.0 + std::log(4.0) * 4.0 + std::log(8.0) * 8.0;
-  EXPECT_NEAR(Gric({1.0, 10.0}, 1.0, kGricHomography), expected, 1e-12);
+// Reference quantiles: scipy.stats.chi2.isf(p, k).
+TEST(ModelSelection, ChiSquareQuantilesMatchScipy) {
+  // The incomplete-gamma evaluation is good to ~1e-14; the bisection stops at 1e-12 relative.
+  constexpr double kQuantileRelative = 1e-9;
+  for (const auto& [dof, tail, reference] :
+       {std::tuple{4, 1e-4, 23.512742444990838}, std::tuple{4, 0.01, 13.276704135987625},
+        std::tuple{1, 0.01, 6.634896601021217}, std::tuple{2, 0.01, 9.210340371976182},
+        std::tuple{5, 0.01, 15.086272469388991}, std::tuple{9, 0.01, 21.665994333461928},
+        std::tuple{100, 0.01, 135.80672317102676}, std::tuple{3, 2.7e-3, 14.15625250054093},
+        std::tuple{5, 2.7e-3, 18.205136741736094}}) {
+    EXPECT_NEAR(ChiSquareQuantile(dof, tail), reference, kQuantileRelative * reference) << dof << " " << tail;
+    EXPECT_NEAR(ChiSquareSurvival(dof, reference), tail, 1e-12) << dof;
+  }
+  // 2 dof: the survival is exp(-x / 2).
+  EXPECT_NEAR(ChiSquareSurvival(2, 3.0), std::exp(-1.5), 1e-14);
+}
+
+TEST(ModelSelection, TheSimplerModelStandsUnlessTheRicherIsSignificantlyBetter) {
+  constexpr int kPoints = 10;
+  const double plane_over_rotation = ChiSquareQuantile(5, kModelTestTailProbability);  // 5 more parameters
+  const double general_over_plane = ChiSquareQuantile(kPoints - 3, kModelTestTailProbability);
+  // A rotation whose cost exceeds the plane's by just under the quantile stands.
+  EXPECT_EQ(ChooseModel({100.0, 100.0 - 0.99 * plane_over_rotation, std::nullopt}, kPoints), TwoViewModel::kRotation);
+  EXPECT_EQ(ChooseModel({100.0, 100.0 - 1.01 * plane_over_rotation, std::nullopt}, kPoints), TwoViewModel::kPlane);
+  // The general structure must beat the chosen plane by its own quantile.
+  EXPECT_EQ(ChooseModel({std::nullopt, 50.0, 50.0 - 0.99 * general_over_plane}, kPoints), TwoViewModel::kPlane);
+  EXPECT_EQ(ChooseModel({std::nullopt, 50.0, 50.0 - 1.01 * general_over_plane}, kPoints), TwoViewModel::kGeneral);
+  // Without a plane, the general structure is tested against the rotation (n + 2 more parameters).
+  const double general_over_rotation = ChiSquareQuantile(kPoints + 2, kModelTestTailProbability);
+  EXPECT_EQ(ChooseModel({80.0, std::nullopt, 80.0 - 0.99 * general_over_rotation}, kPoints), TwoViewModel::kRotation);
+  EXPECT_EQ(ChooseModel({}, kPoints), std::nullopt);
+  EXPECT_EQ(ModelParameterCount(TwoViewModel::kGeneral, kPoints), 5 + 3 * kPoints);
 }
 
 TEST(Refinement, ResidualJacobianMatchesCentralDifferences) {

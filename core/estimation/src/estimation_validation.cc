@@ -79,6 +79,42 @@ std::optional<Error> ValidateTargetModel(const std::vector<Eigen::Vector3d>& mod
 
 }  // namespace
 
+std::optional<Error> ValidatePosePrior(const PosePrior& prior) {
+  constexpr double kRotationTolerance = 1e-6;
+  const Eigen::Matrix3d& R = prior.R_initial_desired;
+  if (!R.allFinite() || (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > kRotationTolerance ||
+      R.determinant() < 0.0) {
+    return MakeError(ErrorCode::kInvalidPosePrior,
+                     "R_initial_desired must be a rotation (orthonormal rows to 1e-6, determinant +1)",
+                     "/R_initial_desired");
+  }
+  if (!prior.t_initial_desired_m.allFinite()) {
+    return MakeError(ErrorCode::kInvalidPosePrior, "t_initial_desired must be finite", "/t_initial_desired");
+  }
+  if (!std::isfinite(prior.rotation_sigma_deg) || prior.rotation_sigma_deg <= 0.0) {
+    return MakeError(ErrorCode::kInvalidPosePrior, "rotation_sigma_deg must be a finite number > 0",
+                     "/rotation_sigma_deg");
+  }
+  if (!std::isfinite(prior.translation_sigma_m) || prior.translation_sigma_m <= 0.0) {
+    return MakeError(ErrorCode::kInvalidPosePrior, "translation_sigma_m must be a finite number > 0",
+                     "/translation_sigma_m");
+  }
+  return std::nullopt;
+}
+
+std::optional<Error> ValidateMeasurementNoise(const MeasurementNoise& noise) {
+  if (!std::isfinite(noise.pixel_sigma_px) || noise.pixel_sigma_px <= 0.0) {
+    return MakeError(ErrorCode::kInvalidMeasurementNoise, "pixel_sigma_px must be a finite number > 0",
+                     "/pixel_sigma_px");
+  }
+  if (!std::isfinite(noise.intrinsics_relative_sigma) || noise.intrinsics_relative_sigma < 0.0 ||
+      noise.intrinsics_relative_sigma >= 0.5) {
+    return MakeError(ErrorCode::kInvalidMeasurementNoise, "intrinsics_relative_sigma must be in [0, 0.5)",
+                     "/intrinsics_relative_sigma");
+  }
+  return std::nullopt;
+}
+
 std::optional<Error> ValidateEstimationProblem(const EstimationProblem& problem) {
   if (const std::optional<Error> error = ValidateIntrinsics(problem.camera)) return WithFieldPrefix(*error, "/camera");
   VSPLAN_CHECK(problem.pixels_initial.size() == problem.pixels_desired.size());
@@ -103,6 +139,13 @@ std::optional<Error> ValidateEstimationProblem(const EstimationProblem& problem)
   if (problem.camera_distance_m && (!std::isfinite(*problem.camera_distance_m) || *problem.camera_distance_m <= 0.0)) {
     return MakeError(ErrorCode::kInvalidScale, "scale.distance_m must be a finite positive number of metres",
                      "/scale/distance_m");
+  }
+  if (problem.pose_prior) {
+    if (std::optional<Error> error = ValidatePosePrior(*problem.pose_prior)) return WithFieldPrefix(*error, "/pose_prior");
+  }
+  if (problem.measurement_noise) {
+    if (std::optional<Error> error = ValidateMeasurementNoise(*problem.measurement_noise))
+      return WithFieldPrefix(*error, "/measurement_noise");
   }
   return std::nullopt;
 }

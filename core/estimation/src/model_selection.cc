@@ -1,22 +1,39 @@
 #include "model_selection.h"
 
-#include <algorithm>
-#include <cmath>
+#include <vector>
+
+#include "residual_covariance.h"
 
 namespace vsplan {
 
-double Gric(const std::vector<double>& residuals_px, double sigma_px, GricModel model) {
-  constexpr double kDataDimension = 4.0;  // r
-  constexpr double kLambda3 = 2.0;
-  const double n = static_cast<double>(residuals_px.size());
-  const double cap = kLambda3 * (kDataDimension - model.manifold_dimension);
-  double sum = 0.0;
-  for (double e : residuals_px) {
-    const double normalized = std::isfinite(e) ? (e * e) / (sigma_px * sigma_px) : cap;
-    sum += std::min(normalized, cap);
+int ModelParameterCount(TwoViewModel model, int correspondences) {
+  switch (model) {
+    case TwoViewModel::kRotation:
+      return 3 + 2 * correspondences;
+    case TwoViewModel::kPlane:
+      return 8 + 2 * correspondences;
+    case TwoViewModel::kGeneral:
+      return 5 + 3 * correspondences;
   }
-  return sum + std::log(kDataDimension) * model.manifold_dimension * n +
-         std::log(kDataDimension * n) * model.parameters;
+  return 0;
+}
+
+std::optional<TwoViewModel> ChooseModel(const ModelCosts& costs, int correspondences) {
+  const std::vector<std::pair<TwoViewModel, std::optional<double>>> ordered = {
+      {TwoViewModel::kRotation, costs.rotation}, {TwoViewModel::kPlane, costs.plane},
+      {TwoViewModel::kGeneral, costs.general}};
+  std::optional<TwoViewModel> chosen;
+  double chosen_cost = 0.0;
+  for (const auto& [model, cost] : ordered) {
+    if (!cost) continue;
+    if (chosen) {
+      const int extra = ModelParameterCount(model, correspondences) - ModelParameterCount(*chosen, correspondences);
+      if (chosen_cost - *cost <= ChiSquareQuantile(extra, kModelTestTailProbability)) continue;
+    }
+    chosen = model;
+    chosen_cost = *cost;
+  }
+  return chosen;
 }
 
 }  // namespace vsplan

@@ -3,11 +3,13 @@
 // on the initial view's pixels; the points follow from the model.
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "estimation_steps.h"
 #include "pnp.h"
+#include "pose_uncertainty.h"
 #include "ransac.h"
 #include "two_view_geometry.h"
 #include "two_view_refinement.h"
@@ -18,6 +20,15 @@ namespace {
 
 // A target model is planar when its thinnest extent is below this share of its widest.
 constexpr double kPlanarModelTolerance = 1e-3;
+// The inlier threshold of PnP (px, one view) in units of the pixel noise
+// combined with a twentieth of the focal error (what the pose does not
+// absorb of a calibration error seen through a metric model).
+constexpr double kPnpThresholdSigmas = 4.0;
+
+double PnpThresholdPx(const MeasurementNoise& noise, const CameraIntrinsics& camera) {
+  const double calibration_px = noise.intrinsics_relative_sigma * 0.5 * (camera.fx + camera.fy) / 20.0;
+  return kPnpThresholdSigmas * std::hypot(noise.pixel_sigma_px, calibration_px);
+}
 
 }  // namespace
 
@@ -47,8 +58,9 @@ Result<RelativePoseEstimate> EstimateFromTargetModel(const UnifiedCamera& camera
   const auto residual = [&](const RelativePose& pose, int k) {
     return PnpReprojectionErrorPx(camera, pose, model[liftable[k]], problem.pixels_initial[liftable[k]]);
   };
+  const MeasurementNoise noise = problem.measurement_noise.value_or(kDefaultMeasurementNoise);
   const auto ransac = Ransac<RelativePose>(static_cast<int>(liftable.size()), 3, solve, residual,
-                                           ToRansacOptions(options, options.ransac_threshold_px));
+                                           ToRansacOptions(options, PnpThresholdPx(noise, problem.camera)));
   std::vector<int> inlier_indices;
   if (ransac) {
     for (size_t k = 0; k < liftable.size(); ++k) {
@@ -71,6 +83,9 @@ Result<RelativePoseEstimate> EstimateFromTargetModel(const UnifiedCamera& camera
   std::vector<bool> inliers(n, false);
   for (int i : inlier_indices) inliers[i] = true;
   FillInliers(inliers, &estimate);
+  for (int i = 0; i < n; ++i) {
+    if (!inliers[i]) estimate.rejected.push_back(i);
+  }
   const Rms linear_rms =
       ReprojectionRms(camera, problem, pose.R_initial_desired, pose.t_initial_desired, points_of(pose), inlier_indices);
   estimate.linear_rms_initial_px = linear_rms.initial;
@@ -88,6 +103,12 @@ Result<RelativePoseEstimate> EstimateFromTargetModel(const UnifiedCamera& camera
                                   estimate.points_initial, inlier_indices);
   estimate.rms_initial_px = rms.initial;
   estimate.rms_desired_px = rms.desired;
+  estimate.hypotheses.push_back({pose.R_initial_desired, pose.t_initial_desired, 0.0, 0.0,
+                                 std::sqrt(0.5 * (rms.initial * rms.initial + rms.desired * rms.desired))});
+  estimate.uncertainty = PoseToModelUncertainty(
+      PoseToModelInformation(camera, problem.pixels_initial, model, inlier_indices, pose.R_initial_desired,
+                             pose.t_initial_desired),
+      pose.t_initial_desired, ResolveNoise(noise, problem.camera));
   return estimate;
 }
 

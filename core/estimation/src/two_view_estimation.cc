@@ -1,336 +1,393 @@
-// EstimateFromTwoViews (estimation_steps.h): seeded RANSAC of the essential
-// matrix, the homography and the pure rotation on the bearings of both views,
-// the decompositions chosen by cheirality, the joint refinement of each
-// model, and the model chosen by GRIC on the refined residuals
-// (pose_estimation.h describes the pipeline).
+// EstimateFromTwoViews (estimation_steps.h): steps 2-8 of pose_estimation.h
+// for two views. The linear fits and their starts are two_view_hypotheses.h;
+// here every start is refined with its inliers revised, the model chosen
+// (model_selection.h), the hypotheses of the chosen model compared with
+// each other and with the prior, and the estimate assembled.
+//
+// Two noise levels take part. The inlier test and the reported uncertainty
+// use the declared noise (kDefaultMeasurementNoise when the request states
+// none: no true correspondence at 1 px is rejected). The likelihood ratios
+// of the model tests and of the ambiguity test use the noise the data show
+// when none is declared: the residual of the richest fitted model, a
+// 1 px assumption on 0.3 px data would let a wrong decomposition pass as
+// equally good and a plane pass for a rotation.
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
-#include <set>
 #include <string>
 #include <utility>
 
-#include "essential.h"
 #include "estimation_steps.h"
-#include "homography.h"
 #include "model_selection.h"
-#include "rotation_only.h"
+#include "pose_uncertainty.h"
+#include "residual_covariance.h"
 #include "two_view_geometry.h"
+#include "two_view_hypotheses.h"
 #include "two_view_refinement.h"
+#include "vsplan/core/geometry/rotation.h"
 
 namespace vsplan {
 
 namespace {
 
-// Cheirality: of the inliers with parallax, the chosen decomposition must put
-// more than this share in front of both cameras; the rest become outliers
-// (a poor linear estimate from weak geometry misplaces some; the refinement
-// and the inlier revision that follow take them back).
-constexpr double kMinInFrontShare = 0.5;
-// Refinement starts beyond the best hypothesis of the chosen model.
-constexpr int kMaxExtraStarts = 3;
+constexpr double kRadiansPerDegree = M_PI / 180.0;
+// Refinement and inlier revision alternate at most this often.
+constexpr int kMaxInlierRounds = 3;
+// Reweightings of a robust refinement, Levenberg–Marquardt iterations in
+// each, and the least ratio of passing to failing linear inliers for which
+// one is tried.
+constexpr int kRobustRounds = 3;
+constexpr int kRobustIterations = 30;
+constexpr double kRobustMinInlierRatio = 2.0;
+// A start is not refined further once its first cost exceeds the best of a
+// richer (or the same) model by this many times the quantile of the test
+// between them (the ambiguity threshold): no revision brings it back (the
+// costs are at the declared noise; at the noise the data show, usually
+// lower, the gap only widens).
+constexpr double kGiveUpFactor = 4.0;
+// Two minima of one model closer than this (rotation and translation
+// direction, degrees), or than this many 1-sigma, are one (SameMinimum).
+constexpr double kMinDistinctDeg = 0.5;
+constexpr double kSameMinimumSigmas = 1.0;
+// A prior is consistent with the estimate when its share of the cost is
+// below the chi-square quantile of its dimension at this tail (3 sigma).
+constexpr double kPriorConsistencyTail = 2.7e-3;
+// A plane's hypotheses are finally refined with free points (the general
+// structure, started at each) when there are this many correspondences: a
+// calibration error bends what the pixels show of a plane, which points on
+// an exact plane cannot follow, so the pose absorbs it (the rotation error
+// of a printed target at 3 % focal error was several times the noise's);
+// below six the free structure has no residual degree of freedom.
+constexpr int kMinPointsToPolish = 5;
+// The noise is estimated from a fit with at least this many residual
+// degrees of freedom, and never below kMinEstimatedSigmaPx (noise-free
+// data: the criteria stay finite).
+constexpr int kMinNoiseDof = 3;
+constexpr double kMinEstimatedSigmaPx = 0.02;
 
-// ---------------------------------------------------------------- two views
-
-struct ModelFit {
-  EstimationMethod method = EstimationMethod::kEssential;
-  Eigen::Matrix3d matrix = Eigen::Matrix3d::Identity();  // E, H or R
-  std::vector<bool> inliers;
-  int num_inliers = 0;
-  double msac = std::numeric_limits<double>::infinity();  // sum of min(r^2, threshold^2), px^2
-  // Other usable hypotheses of the same model, best first: the refinement
-  // starts from each and keeps the best (weak geometry has local minima).
-  std::vector<ModelFit> runners_up;
+// What every step needs.
+struct Context {
+  const UnifiedCamera& camera;
+  const EstimationProblem& problem;
+  const std::vector<BearingPair>& pairs;
+  const EstimationOptions& options;
+  NoiseModel declared;                    // the inlier test, the reported uncertainty
+  NoiseModel selection;                   // the model and ambiguity tests, the prior's weight
+  double inlier_threshold = 0.0;          // chi2_4(1 - kInlierTailProbability)
+  std::optional<TwoViewPosePrior> prior;  // in the refinement's units (selection noise)
 };
 
-struct LinearEstimate {
-  RelativePose pose;
-  std::vector<Eigen::Vector3d> points_initial;
-  std::vector<bool> inliers;
-  bool ambiguous = false;
-  std::optional<RelativePose> alternative;
-};
-
-// The linear two-view models are judged with a looser threshold than the
-// refined one: on weak geometry (nine points, a narrow target, a few percent
-// of focal error) the eight-point residuals of true inliers reach several
-// pixels. The refinement then revises the inliers at the strict threshold.
-constexpr double kLinearThresholdFactor = 2.5;
-double LinearThresholdPx(const EstimationOptions& options) {
-  return kLinearThresholdFactor * options.ransac_threshold_px;
-}
-
-// RANSAC (with its local least-squares refits), then the hypotheses of
-// another solver, if any, compete on the same MSAC score.
-template <class Fit, class Residual>
-std::optional<ModelFit> FitModel(EstimationMethod method, int sample_size, const std::vector<BearingPair>& pairs,
-                                 const Fit& fit, const Residual& residual, const EstimationOptions& options,
-                                 const std::vector<Eigen::Matrix3d>& other_hypotheses = {}) {
-  const int n = static_cast<int>(pairs.size());
-  const double threshold = LinearThresholdPx(options);
-  // A fit is only used with at least kMinInlierShare inliers, so draws beyond
-  // those that find such a model with the requested confidence are wasted.
-  RansacOptions ransac_options = ToRansacOptions(options, threshold);
-  ransac_options.max_iterations = std::min(
-      ransac_options.max_iterations, RansacIterationsNeeded(kMinInlierShare, sample_size, options.ransac_confidence));
-  const auto ransac = Ransac<Eigen::Matrix3d>(n, sample_size, fit, residual, ransac_options);
-  if (!ransac) return std::nullopt;
-  const auto evaluate = [&](const Eigen::Matrix3d& matrix) {
-    ModelFit candidate;
-    candidate.method = method;
-    candidate.matrix = matrix;
-    candidate.inliers.assign(n, false);
-    candidate.msac = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double r = residual(matrix, i);
-      candidate.inliers[i] = r < threshold;
-      candidate.num_inliers += candidate.inliers[i] ? 1 : 0;
-      candidate.msac += candidate.inliers[i] ? r * r : threshold * threshold;
-    }
-    return candidate;
-  };
-  std::vector<ModelFit> ranked = {evaluate(ransac->model)};
-  for (const Eigen::Matrix3d& hypothesis : other_hypotheses) ranked.push_back(evaluate(hypothesis));
-  std::stable_sort(ranked.begin(), ranked.end(), [](const ModelFit& a, const ModelFit& b) { return a.msac < b.msac; });
-  ModelFit best = ranked.front();
-  for (size_t k = 1; k < ranked.size() && static_cast<int>(best.runners_up.size()) < kMaxExtraStarts; ++k) {
-    const Eigen::Matrix3d& M = ranked[k].matrix;
-    const bool distinct = std::min((M / M.norm() - best.matrix / best.matrix.norm()).norm(),
-                                   (M / M.norm() + best.matrix / best.matrix.norm()).norm()) > 1e-6;
-    if (distinct && ranked[k].num_inliers >= std::max<double>(sample_size, kMinInlierShare * n)) {
-      best.runners_up.push_back(ranked[k]);
-    }
-  }
-  return best;
-}
-
-struct Conditioning {
-  Eigen::Matrix3d initial;
-  Eigen::Matrix3d desired;
-};
-
-std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, const Conditioning& c,
-                                     const EstimationOptions& options) {
-  if (pairs.size() < static_cast<size_t>(kMinCorrespondencesEssential)) return std::nullopt;
-  const auto fit = [&](const std::vector<int>& indices) {
-    return EightPointEssential(pairs, indices, c.initial, c.desired);
-  };
-  const auto residual = [&](const Eigen::Matrix3d& E, int i) { return EssentialSampsonErrorPx(E, pairs[i]); };
-  std::optional<ModelFit> eight_point =
-      FitModel(EstimationMethod::kEssential, kMinCorrespondencesEssential, pairs, fit, residual, options);
-  // Weak geometry (some correspondences beyond the threshold or residuals of
-  // pixels): OpenCV's five-point hypotheses join the eight-point ones.
-  constexpr double kWeakInlierShare = 0.9;
-  const int n = static_cast<int>(pairs.size());
-  const double rms = eight_point ? std::sqrt(eight_point->msac / n) : HUGE_VAL;
-  if (eight_point && eight_point->num_inliers >= kWeakInlierShare * n && rms < options.ransac_threshold_px) {
-    return eight_point;
-  }
-  return FitModel(EstimationMethod::kEssential, kMinCorrespondencesEssential, pairs, fit, residual, options,
-                  FivePointEssentialOpenCv(pairs, LinearThresholdPx(options)));
-}
-
-std::optional<ModelFit> FitPlane(const std::vector<BearingPair>& pairs, const Conditioning& c,
-                                 const EstimationOptions& options) {
-  const auto fit = [&](const std::vector<int>& indices) { return DltHomography(pairs, indices, c.initial, c.desired); };
-  const auto residual = [&](const Eigen::Matrix3d& H, int i) {
-    return HomographyTransferErrorPx(H, H.inverse(), pairs[i]);
-  };
-  return FitModel(EstimationMethod::kHomography, kMinCorrespondencesPlanar, pairs, fit, residual, options);
-}
-
-std::optional<ModelFit> FitPureRotation(const std::vector<BearingPair>& pairs, const EstimationOptions& options) {
-  const auto fit = [&](const std::vector<int>& indices) {
-    return std::vector<Eigen::Matrix3d>{FitRotation(pairs, indices)};
-  };
-  const auto residual = [&](const Eigen::Matrix3d& R, int i) { return RotationTransferErrorPx(R, pairs[i]); };
-  return FitModel(EstimationMethod::kPureRotation, 2, pairs, fit, residual, options);
-}
-
-// Cheirality votes of the inliers under `pose`: a point votes when its rays
-// have parallax (the angle between them, in pixels, above
-// kMinCheiralityParallaxPx); a point near infinity has a depth sign that
-// noise decides, so it abstains and stays an inlier.
-struct CheiralityVotes {
-  int in_front = 0;
-  int behind = 0;
-  std::vector<bool> kept;  // inliers that are in front or abstain
-};
-
-CheiralityVotes CountInFront(const RelativePose& pose, const std::vector<BearingPair>& pairs,
-                             const std::vector<bool>& inliers) {
-  constexpr double kMinCheiralityParallaxPx = 4.0;
-  CheiralityVotes votes;
-  votes.kept.assign(pairs.size(), false);
-  for (size_t i = 0; i < pairs.size(); ++i) {
-    if (!inliers[i]) continue;
-    const Triangulation tri = TriangulateMidpoint(pose, pairs[i]);
-    const double parallax_px =
-        AngleBetween(pairs[i].initial, pose.R_initial_desired * pairs[i].desired) * pairs[i].pixels_per_radian_initial;
-    const bool front = !tri.parallel && tri.depth_initial > 0.0 && tri.depth_desired > 0.0;
-    if (parallax_px < kMinCheiralityParallaxPx) {
-      votes.kept[i] = true;
-    } else if (front) {
-      votes.kept[i] = true;
-      ++votes.in_front;
-    } else {
-      ++votes.behind;
-    }
-  }
-  return votes;
-}
-
-std::vector<Eigen::Vector3d> TriangulateAll(const RelativePose& pose, const std::vector<BearingPair>& pairs) {
-  std::vector<Eigen::Vector3d> points;
-  points.reserve(pairs.size());
-  for (const BearingPair& pair : pairs) points.push_back(TriangulateMidpoint(pose, pair).point_initial);
-  return points;
-}
-
+// One start carried through refinement and inlier revision.
 struct Candidate {
-  RelativePose pose;
-  double preference = 0.0;  // tie-break among candidates with as many points in front
+  RefinementStart start;
+  TwoViewState state;
+  std::vector<bool> inliers;
+  std::vector<Eigen::Vector4d> residuals;  // px, per correspondence
+  std::vector<double> normalized;          // per correspondence: r^T C^-1 r at the declared noise
+  double data_cost = 0.0;   // joint normalized cost of the inliers + the threshold per rejected one
+  double prior_cost = 0.0;  // the prior's share, normalized
+  int iterations = 0;
+  TwoViewLocalAnalysis analysis;
+  double Cost() const { return data_cost + prior_cost; }
+  int NumInliers() const { return static_cast<int>(std::count(inliers.begin(), inliers.end(), true)); }
 };
 
-// Cheirality (Hartley & Zisserman §9.6.3): keep the candidate with the most
-// inliers in front of both cameras; the inliers become those points.
-Result<LinearEstimate> ChooseByCheirality(const std::vector<Candidate>& candidates,
-                                          const std::vector<BearingPair>& pairs, const ModelFit& fit, int min_points) {
-  int best_count = -1;
-  int best_behind = 0;
-  double best_preference = -std::numeric_limits<double>::infinity();
-  LinearEstimate best;
-  std::vector<std::pair<int, const Candidate*>> scored;
-  for (const Candidate& candidate : candidates) {
-    CheiralityVotes votes = CountInFront(candidate.pose, pairs, fit.inliers);
-    scored.emplace_back(votes.in_front, &candidate);
-    if (votes.in_front > best_count || (votes.in_front == best_count && candidate.preference > best_preference)) {
-      best_count = votes.in_front;
-      best_behind = votes.behind;
-      best_preference = candidate.preference;
-      best.pose = candidate.pose;
-      best.inliers = std::move(votes.kept);
+TwoViewModel ModelOf(TranslationModel model) {
+  switch (model) {
+    case TranslationModel::kZero:
+      return TwoViewModel::kRotation;
+    case TranslationModel::kPlanar:
+      return TwoViewModel::kPlane;
+    case TranslationModel::kUnitNorm:
+      return TwoViewModel::kGeneral;
+  }
+  return TwoViewModel::kGeneral;
+}
+
+EstimationMethod MethodOf(TwoViewModel model) {
+  switch (model) {
+    case TwoViewModel::kRotation:
+      return EstimationMethod::kPureRotation;
+    case TwoViewModel::kPlane:
+      return EstimationMethod::kHomography;
+    case TwoViewModel::kGeneral:
+      return EstimationMethod::kEssential;
+  }
+  return EstimationMethod::kEssential;
+}
+
+int MinInliersOf(TranslationModel model) {
+  return model == TranslationModel::kUnitNorm ? kMinCorrespondencesEssential : kMinCorrespondencesPlanar;
+}
+
+double RotationBetweenDeg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  return LogSO3(a.transpose() * b).norm() / kRadiansPerDegree;
+}
+
+// The prior in the refinement's units: weights sigma_px / sigma_prior. The
+// direction is compared at the angular sigma translation_sigma_m / rho, rho
+// the known camera distance or else |t_prior|.
+std::optional<TwoViewPosePrior> RefinementPrior(const EstimationProblem& problem, const NoiseModel& noise) {
+  if (!problem.pose_prior) return std::nullopt;
+  const PosePrior& prior = *problem.pose_prior;
+  TwoViewPosePrior refinement_prior;
+  refinement_prior.R_initial_desired = prior.R_initial_desired;
+  refinement_prior.rotation_weight_px_per_rad = noise.pixel_sigma_px / (prior.rotation_sigma_deg * kRadiansPerDegree);
+  const double prior_distance = prior.t_initial_desired_m.norm();
+  const double distance = problem.camera_distance_m.value_or(prior_distance);
+  const double direction_sigma = distance > 0.0 ? prior.translation_sigma_m / distance : HUGE_VAL;
+  if (prior_distance > 0.0 && direction_sigma <= kMaxPriorDirectionSigmaRad) {
+    refinement_prior.direction_initial = prior.t_initial_desired_m / prior_distance;
+    refinement_prior.direction_weight_px = noise.pixel_sigma_px / direction_sigma;
+  }
+  return refinement_prior;
+}
+
+TwoViewObservations ObservationsOf(const Context& context, const std::vector<bool>& inliers, bool with_prior = true) {
+  return {&context.camera, &context.problem.pixels_initial, &context.problem.pixels_desired, InlierIndices(inliers),
+          context.prior && with_prior ? &*context.prior : nullptr};
+}
+
+// The candidate's costs at the context's selection noise.
+void Score(const Context& context, Candidate* candidate) {
+  const std::vector<int> indices = InlierIndices(candidate->inliers);
+  candidate->data_cost = candidate->analysis.valid
+                             ? JointNormalizedCost(candidate->residuals, candidate->analysis.residual_sensitivity,
+                                                   indices, context.selection)
+                             : HUGE_VAL;
+  candidate->data_cost += context.inlier_threshold * static_cast<double>(candidate->inliers.size() - indices.size());
+  const double variance = context.selection.pixel_sigma_px * context.selection.pixel_sigma_px;
+  candidate->prior_cost =
+      PosePriorCost(context.prior ? &*context.prior : nullptr, candidate->start.model, candidate->state) / variance;
+}
+
+// The residuals of the candidate's state against the chi-square test: the
+// points of correspondences outside the fit are refined alone first (a
+// correspondence is judged at its best point for the pose), then the
+// residual covariance comes from the analysis of the fit.
+void Judge(const Context& context, Candidate* candidate) {
+  const TranslationModel model = candidate->start.model;
+  const EstimationProblem& problem = context.problem;
+  const size_t n = problem.pixels_initial.size();
+  for (size_t i = 0; i < n; ++i) {
+    if (candidate->inliers[i]) continue;
+    candidate->state.points_initial[i] =
+        RefinePointAlone(context.camera, model, candidate->state, candidate->state.points_initial[i],
+                         problem.pixels_initial[i], problem.pixels_desired[i]);
+  }
+  candidate->analysis = AnalyzeTwoView(ObservationsOf(context, candidate->inliers), model, candidate->state);
+  candidate->residuals.resize(n);
+  candidate->normalized.assign(n, HUGE_VAL);
+  for (size_t i = 0; i < n; ++i) {
+    candidate->residuals[i] = TwoViewResidual(context.camera, candidate->state.R_initial_desired,
+                                              candidate->state.t_initial_desired, candidate->state.points_initial[i],
+                                              problem.pixels_initial[i], problem.pixels_desired[i]);
+    const IntrinsicsSensitivity sensitivity = candidate->analysis.valid
+                                                  ? candidate->analysis.residual_sensitivity[i]
+                                                  : IntrinsicsSensitivity::Zero();
+    candidate->normalized[i] = NormalizedResidual(candidate->residuals[i], sensitivity, context.declared);
+  }
+  Score(context, candidate);
+}
+
+void Refine(const Context& context, Candidate* candidate, const std::vector<double>* weights = nullptr,
+            int max_iterations = 0) {
+  TwoViewObservations observations = ObservationsOf(context, candidate->inliers);
+  observations.weights = weights;
+  const int iterations = max_iterations > 0 ? max_iterations : context.options.refinement_max_iterations;
+  candidate->iterations +=
+      RefineTwoView(observations, candidate->start.model, iterations, &candidate->state).iterations;
+}
+
+// Iteratively reweighted refinement (Cauchy weights at half the test's
+// radius at the declared noise) from the candidate's state.
+void RefineRobustly(const Context& context, Candidate* candidate) {
+  const double scale_px = 0.5 * std::sqrt(context.inlier_threshold) * context.declared.pixel_sigma_px;
+  for (int round = 0; round < kRobustRounds; ++round) {
+    std::vector<Eigen::Vector4d> residuals(candidate->inliers.size());
+    for (size_t i = 0; i < residuals.size(); ++i) {
+      residuals[i] = TwoViewResidual(context.camera, candidate->state.R_initial_desired,
+                                     candidate->state.t_initial_desired, candidate->state.points_initial[i],
+                                     context.problem.pixels_initial[i], context.problem.pixels_desired[i]);
     }
+    const std::vector<double> weights = RobustWeights(residuals, scale_px);
+    Refine(context, candidate, &weights, kRobustIterations);
   }
-  const int kept = static_cast<int>(std::count(best.inliers.begin(), best.inliers.end(), true));
-  if (best_count <= 0 || best_count <= kMinInFrontShare * (best_count + best_behind) || kept < min_points) {
-    return MakeError(ErrorCode::kNoSolutionInFront,
-                     "no " + std::string(EstimationMethodName(fit.method)) + " decomposition puts the points in " +
-                         "front of both cameras (best: " + std::to_string(std::max(best_count, 0)) + " in front, " +
-                         std::to_string(best_behind) + " behind)");
+}
+
+std::vector<bool> PassTheTest(const Context& context, const Candidate& candidate) {
+  std::vector<bool> pass(candidate.inliers.size());
+  for (size_t i = 0; i < pass.size(); ++i) pass[i] = candidate.normalized[i] <= context.inlier_threshold;
+  return pass;
+}
+
+// Joint refinement (Shen–Chesi (19), in pixels) from one start, then the
+// inliers revised by the chi-square test and the refinement repeated while
+// they change: a poor linear estimate from weak geometry rejects good points,
+// which the refined model takes back. When a linear inlier fails the test
+// after the first refinement, the refinement is redone robustly from the
+// start: an outlier that the linear test let through (one displaced along
+// its epipolar line) pulls a least-squares fit into a basin of its own.
+// A candidate whose first cost is above `give_up_above` is left as it is.
+Candidate RefineStart(const Context& context, const RefinementStart& start, double give_up_above = HUGE_VAL) {
+  Candidate candidate;
+  candidate.start = start;
+  candidate.state = start.state;
+  candidate.inliers = start.inliers;
+  if (context.options.refine) Refine(context, &candidate);
+  Judge(context, &candidate);
+  if (!context.options.refine || candidate.data_cost > give_up_above) return candidate;
+  const std::vector<bool> first = PassTheTest(context, candidate);
+  int kept = 0, failed = 0;
+  for (size_t i = 0; i < first.size(); ++i) {
+    kept += candidate.inliers[i] && first[i] ? 1 : 0;
+    failed += candidate.inliers[i] && !first[i] ? 1 : 0;
   }
-  for (const auto& [count, candidate] : scored) {
-    if (count == best_count && (candidate->pose.R_initial_desired - best.pose.R_initial_desired).norm() > 1e-9) {
-      best.ambiguous = true;
-      best.alternative = candidate->pose;
+  // A few outliers among many inliers; when most fail, the model or the
+  // start is wrong and no reweighting rescues it.
+  const bool contaminated = failed > 0 && kept >= std::max(kRobustMinInlierRatio * failed,
+                                                           static_cast<double>(MinInliersOf(start.model)));
+  if (contaminated) {
+    const std::vector<Eigen::Vector3d> points = candidate.state.points_initial;  // outliers' points stay refined
+    candidate.state = start.state;
+    for (size_t i = 0; i < points.size(); ++i) {
+      if (!candidate.inliers[i]) candidate.state.points_initial[i] = points[i];
     }
+    RefineRobustly(context, &candidate);
+    Judge(context, &candidate);
   }
-  best.points_initial = TriangulateAll(best.pose, pairs);
-  return best;
-}
-
-Result<LinearEstimate> PoseFromEssential(const ModelFit& fit, const std::vector<BearingPair>& pairs) {
-  std::vector<Candidate> candidates;
-  for (const RelativePose& pose : DecomposeEssential(fit.matrix)) candidates.push_back({pose, 0.0});
-  return ChooseByCheirality(candidates, pairs, fit, kMinCorrespondencesEssential);
-}
-
-// Of the two decompositions that survive cheirality (Malis–Vargas 2007 §3.3),
-// prefer the plane seen more frontally in both views: the mean cosine between
-// the normal and the bearings.
-double Frontality(const PlanarPose& planar, const std::vector<BearingPair>& pairs) {
-  const Eigen::Vector3d normal_initial = planar.pose.R_initial_desired * planar.normal_desired;
-  double sum = 0.0;
-  for (const BearingPair& pair : pairs) {
-    sum += std::abs(planar.normal_desired.dot(pair.desired)) + std::abs(normal_initial.dot(pair.initial));
+  for (int round = 0; round < kMaxInlierRounds; ++round) {
+    std::vector<bool> updated = PassTheTest(context, candidate);
+    const int count = static_cast<int>(std::count(updated.begin(), updated.end(), true));
+    if (updated == candidate.inliers || count < MinInliersOf(start.model)) break;
+    candidate.inliers = std::move(updated);
+    Refine(context, &candidate);
+    Judge(context, &candidate);
   }
-  return sum;
+  return candidate;
 }
 
-Result<LinearEstimate> PoseFromHomography(const ModelFit& fit, const std::vector<BearingPair>& pairs) {
-  std::vector<Candidate> candidates;
-  for (const PlanarPose& planar : DecomposeHomography(fit.matrix)) {
-    if (planar.pose.t_initial_desired.isZero()) continue;  // a rotation: the rotation model covers it
-    candidates.push_back({planar.pose, Frontality(planar, pairs)});
+// A candidate that can stand: enough inliers for its model, a finite cost.
+bool Usable(const Candidate& candidate) {
+  return candidate.NumInliers() >= MinInliersOf(candidate.start.model) && std::isfinite(candidate.data_cost);
+}
+
+// The pixel sigma at which the joint normalized cost of `candidate`'s
+// inliers equals its residual degrees of freedom (the variance factor of
+// least squares, Förstner & Wrobel 2016 §4.2.3, with the calibration term
+// kept): bisection in log sigma, the cost decreasing in sigma.
+double SigmaFromResiduals(const Candidate& candidate, const NoiseModel& declared, int dof) {
+  const std::vector<int> indices = InlierIndices(candidate.inliers);
+  NoiseModel trial = declared;
+  const auto excess = [&](double sigma) {
+    trial.pixel_sigma_px = sigma;
+    return JointNormalizedCost(candidate.residuals, candidate.analysis.residual_sensitivity, indices, trial) - dof;
+  };
+  double low = std::log(kMinEstimatedSigmaPx), high = std::log(100.0 * declared.pixel_sigma_px);
+  if (excess(std::exp(low)) <= 0.0) return kMinEstimatedSigmaPx;
+  if (excess(std::exp(high)) >= 0.0) return std::exp(high);
+  for (int step = 0; step < 40; ++step) {
+    const double middle = 0.5 * (low + high);
+    (excess(std::exp(middle)) > 0.0 ? low : high) = middle;
   }
-  return ChooseByCheirality(candidates, pairs, fit, kMinCorrespondencesPlanar);
+  return std::exp(0.5 * (low + high));
 }
 
-LinearEstimate PoseFromRotation(const ModelFit& fit, const std::vector<BearingPair>& pairs) {
-  LinearEstimate estimate;
-  estimate.pose.R_initial_desired = fit.matrix;
-  estimate.inliers = fit.inliers;
-  for (const BearingPair& pair : pairs) {
-    // The direction seen by both views, averaged: the initial bearing and the
-    // desired bearing rotated into the initial frame.
-    estimate.points_initial.push_back((pair.initial + fit.matrix * pair.desired).normalized());
-  }
-  return estimate;
-}
-
-int MinInliers(EstimationMethod method) {
-  switch (method) {
-    case EstimationMethod::kEssential:
-      return kMinCorrespondencesEssential;
-    case EstimationMethod::kHomography:
-      return kMinCorrespondencesPlanar;
-    case EstimationMethod::kPnp:
-      return kMinCorrespondencesPnp;
-    case EstimationMethod::kPureRotation:
-      return kMinCorrespondencesPlanar;
-  }
-  return kMinCorrespondencesEssential;
-}
-
-// The fits that may take part: enough inliers for their method, and at
-// least kMinInlierShare of the correspondences.
-std::vector<ModelFit> UsableFits(const std::vector<std::optional<ModelFit>>& fits) {
-  std::vector<ModelFit> usable;
-  for (const auto& fit : fits) {
-    if (!fit || fit->num_inliers < MinInliers(fit->method) ||
-        fit->num_inliers < kMinInlierShare * static_cast<double>(fit->inliers.size())) {
-      continue;
+// The noise the data show: from the lowest-cost candidate of the richest
+// model fitted (the general structure, else the plane; never the rotation,
+// whose residuals hold the parallax when it is the wrong model), when it has
+// kMinNoiseDof residual degrees of freedom; nullopt otherwise.
+std::optional<double> EstimateSigma(const std::vector<Candidate>& candidates, const NoiseModel& declared) {
+  for (const TwoViewModel model : {TwoViewModel::kGeneral, TwoViewModel::kPlane}) {
+    const Candidate* best = nullptr;
+    for (const Candidate& candidate : candidates) {
+      if (ModelOf(candidate.start.model) != model || !candidate.analysis.valid) continue;
+      if (best == nullptr || candidate.data_cost < best->data_cost) best = &candidate;
     }
-    usable.push_back(*fit);
+    if (best == nullptr) continue;
+    const int n = best->NumInliers();
+    const int dof = 4 * n - ModelParameterCount(model, n);
+    if (dof < kMinNoiseDof) return std::nullopt;
+    return SigmaFromResiduals(*best, declared, dof);
   }
-  return usable;
+  return std::nullopt;
 }
 
-Result<LinearEstimate> LinearFromFit(const ModelFit& fit, const std::vector<BearingPair>& pairs) {
-  switch (fit.method) {
-    case EstimationMethod::kEssential:
-      return PoseFromEssential(fit, pairs);
-    case EstimationMethod::kHomography:
-      return PoseFromHomography(fit, pairs);
-    case EstimationMethod::kPureRotation:
-      return PoseFromRotation(fit, pairs);
-    case EstimationMethod::kPnp:
-      break;
-  }
-  return MakeError(ErrorCode::kDegenerateGeometry, "no two-view model applies");
+// Two minima of one model are one hypothesis when their rotations and
+// translation directions differ by less than kSameMinimumSigmas of the
+// better one's uncertainty at the selection noise (an LM run along the flat
+// valley of a bas-relief ambiguity stops where the valley is flat), and
+// never less than kMinDistinctDeg. Farther apart, a second minimum is a mode
+// of its own that a Gaussian about the first does not describe.
+bool SameMinimum(const Context& context, const Candidate& a, const Candidate& b) {
+  const TranslationModel model = a.start.model;
+  const std::optional<PoseUncertainty> uncertainty = TwoViewUncertainty(a.analysis, model, context.selection);
+  const double rotation_sigma = uncertainty ? uncertainty->rotation_deg : 0.0;
+  const double direction_sigma = uncertainty ? uncertainty->translation_direction_deg.value_or(0.0) : 0.0;
+  const bool rotation_same = RotationBetweenDeg(a.state.R_initial_desired, b.state.R_initial_desired) <=
+                             std::max(kMinDistinctDeg, kSameMinimumSigmas * rotation_sigma);
+  const bool direction_same =
+      model == TranslationModel::kZero ||
+      AngleBetween(a.state.t_initial_desired, b.state.t_initial_desired) / kRadiansPerDegree <=
+          std::max(kMinDistinctDeg, kSameMinimumSigmas * direction_sigma);
+  return rotation_same && direction_same;
 }
 
-// Fewer than 8 correspondences: only a plane or a rotation can be fitted, and
-// every point must agree with it within the linear threshold (a non-planar
-// scene leaves tens of pixels of parallax).
-bool ExplainsAll(const std::vector<ModelFit>& fits, const std::vector<BearingPair>& pairs,
-                 const EstimationOptions& options) {
-  for (const ModelFit& fit : fits) {
-    const Eigen::Matrix3d& M = fit.matrix;
-    const Eigen::Matrix3d M_inverse = M.inverse();
-    bool all = fit.method != EstimationMethod::kEssential;
-    for (size_t i = 0; i < pairs.size() && all; ++i) {
-      const double residual = fit.method == EstimationMethod::kHomography
-                                  ? HomographyTransferErrorPx(M, M_inverse, pairs[i])
-                                  : RotationTransferErrorPx(M, pairs[i]);
-      all = residual < LinearThresholdPx(options);
-    }
-    if (all) return true;
+// The hypotheses of the chosen model, and what the prior did with them.
+struct Hypotheses {
+  std::vector<const Candidate*> reported;  // the chosen first
+  bool ambiguous = false;
+  bool resolved_by_prior = false;
+};
+
+// Distinct minima, best total cost first: every one the data alone do not
+// reject against the best (kAmbiguityLikelihoodRatio), and with a prior
+// every one the data and the prior do not reject.
+Hypotheses CompareHypotheses(const std::vector<const Candidate*>& minima, const Context& context) {
+  const double threshold = 2.0 * std::log(kAmbiguityLikelihoodRatio);
+  std::vector<const Candidate*> by_total = minima;
+  std::stable_sort(by_total.begin(), by_total.end(),
+                   [](const Candidate* a, const Candidate* b) { return a->Cost() < b->Cost(); });
+  double best_data = HUGE_VAL;
+  for (const Candidate* candidate : by_total) best_data = std::min(best_data, candidate->data_cost);
+  const double best_total = by_total.front()->Cost();
+  Hypotheses hypotheses;
+  int data_ambiguous = 0, total_ambiguous = 0;
+  for (const Candidate* candidate : by_total) {
+    const bool by_data = candidate->data_cost - best_data < threshold;
+    const bool by_total_cost = candidate->Cost() - best_total < threshold;
+    if (!by_data && !by_total_cost && !hypotheses.reported.empty()) continue;
+    const bool seen = std::any_of(hypotheses.reported.begin(), hypotheses.reported.end(), [&](const Candidate* other) {
+      return SameMinimum(context, *other, *candidate);
+    });
+    if (seen) continue;
+    data_ambiguous += by_data ? 1 : 0;
+    total_ambiguous += by_total_cost ? 1 : 0;
+    hypotheses.reported.push_back(candidate);
   }
-  return false;
+  hypotheses.ambiguous = total_ambiguous > 1;
+  hypotheses.resolved_by_prior = context.prior && data_ambiguous > 1 && !hypotheses.ambiguous;
+  return hypotheses;
+}
+
+// The hypotheses with each replaced by its polished form (or itself when the
+// free structure is singular there), in the same order; polished forms that
+// met an earlier one (kMinDistinctDeg) dropped.
+Hypotheses Polished(const Hypotheses& planar, const std::vector<Candidate>& polished) {
+  Hypotheses hypotheses = planar;
+  hypotheses.reported.clear();
+  for (const Candidate& candidate : polished) {
+    const bool met = std::any_of(hypotheses.reported.begin(), hypotheses.reported.end(), [&](const Candidate* other) {
+      return RotationBetweenDeg(other->state.R_initial_desired, candidate.state.R_initial_desired) <= kMinDistinctDeg &&
+             AngleBetween(other->state.t_initial_desired, candidate.state.t_initial_desired) / kRadiansPerDegree <=
+                 kMinDistinctDeg;
+    });
+    if (!met) hypotheses.reported.push_back(&candidate);
+  }
+  hypotheses.ambiguous = planar.ambiguous && hypotheses.reported.size() > 1;
+  return hypotheses;
 }
 
 std::vector<BearingPair> BackProjectAll(const UnifiedCamera& camera, const EstimationProblem& problem) {
@@ -347,301 +404,226 @@ std::vector<BearingPair> BackProjectAll(const UnifiedCamera& camera, const Estim
   return pairs;
 }
 
-// Inliers after refinement: the points whose pixel residual in both views,
-// RMS over the four coordinates, is below the RANSAC threshold.
-std::vector<bool> ReclassifyInliers(const UnifiedCamera& camera, const EstimationProblem& problem,
-                                    const TwoViewState& state, double threshold_px) {
-  std::vector<bool> inliers(problem.pixels_initial.size());
-  for (size_t i = 0; i < inliers.size(); ++i) {
-    const Eigen::Vector4d r =
-        TwoViewResidual(camera, state.R_initial_desired, state.t_initial_desired, state.points_initial[i],
-                        problem.pixels_initial[i], problem.pixels_desired[i]);
-    inliers[i] = r.allFinite() && r.norm() / std::sqrt(2.0) < threshold_px;
-  }
-  return inliers;
+double RmsPx(const Context& context, const TwoViewState& state, const std::vector<int>& indices) {
+  const Rms rms = ReprojectionRms(context.camera, context.problem, state.R_initial_desired, state.t_initial_desired,
+                                  state.points_initial, indices);
+  return std::sqrt(0.5 * (rms.initial * rms.initial + rms.desired * rms.desired));
 }
 
-// Joint refinement (Shen–Chesi (19), in pixels), then the inlier set is
-// revised with the refined model and the refinement repeated while it
-// changes: a poor linear estimate from weak geometry rejects good points,
-// which the refined model takes back. Returns the total LM iterations.
-int RefineAndReclassify(const UnifiedCamera& camera, const EstimationProblem& problem,
-                        const std::vector<BearingPair>& pairs, TranslationModel model, const EstimationOptions& options,
-                        TwoViewState* state, std::vector<bool>* inliers) {
-  constexpr int kMaxRounds = 3;
-  const bool has_depth = model != TranslationModel::kZero;
-  int iterations = 0;
-  for (int round = 0; round < kMaxRounds; ++round) {
-    const TwoViewObservations observations{&camera, &problem.pixels_initial, &problem.pixels_desired,
-                                           InlierIndices(*inliers)};
-    iterations += RefineTwoView(observations, model, options.refinement_max_iterations, state).iterations;
-    const RelativePose refined{state->R_initial_desired, state->t_initial_desired};
-    for (size_t i = 0; i < pairs.size() && has_depth; ++i) {
-      if (!(*inliers)[i]) state->points_initial[i] = TriangulateMidpoint(refined, pairs[i]).point_initial;
-    }
-    std::vector<bool> updated = ReclassifyInliers(camera, problem, *state, options.ransac_threshold_px);
-    const int count = static_cast<int>(std::count(updated.begin(), updated.end(), true));
-    if (updated == *inliers || count < kMinCorrespondencesPlanar) break;
-    *inliers = std::move(updated);
+PriorUse PriorUseOf(const PosePrior& prior, const TwoViewPosePrior& refinement_prior, const Candidate& chosen,
+                    bool resolved) {
+  PriorUse use;
+  use.in_refinement = true;
+  use.direction_used = refinement_prior.direction_weight_px > 0.0 && chosen.start.model != TranslationModel::kZero;
+  use.resolved_ambiguity = resolved;
+  use.rotation_deviation_deg = RotationBetweenDeg(prior.R_initial_desired, chosen.state.R_initial_desired);
+  if (chosen.start.model != TranslationModel::kZero && prior.t_initial_desired_m.norm() > 0.0) {
+    use.translation_direction_deviation_deg =
+        AngleBetween(prior.t_initial_desired_m, chosen.state.t_initial_desired) / kRadiansPerDegree;
   }
-  return iterations;
+  const int dimension = use.direction_used ? 5 : 3;
+  use.consistent = chosen.prior_cost <= ChiSquareQuantile(dimension, kPriorConsistencyTail);
+  return use;
 }
 
-// One fitted model carried through: linear pose, refinement, and its GRIC on
-// the final pixel residuals.
-struct TwoViewCandidate {
-  ModelFit fit;
-  LinearEstimate linear;
-  TwoViewState state;
-  std::vector<bool> inliers;
-  int refinement_iterations = 0;
-  TwoViewState start;                // the linear estimate the refinement started from
-  std::vector<double> residuals_px;  // per correspondence: the 4-D reprojection residual norm
-  double msac = 0.0;                 // sum of min(r^2, threshold^2) over all correspondences, px^2
-};
-
-GricModel GricModelOf(EstimationMethod method) {
-  switch (method) {
-    case EstimationMethod::kPureRotation:
-      return kGricRotation;
-    case EstimationMethod::kHomography:
-      return kGricHomography;
-    default:
-      return kGricEssential;
-  }
+// The uncertainty of the chosen minimum at the declared noise: the pixels'
+// information (without the prior) and the prior's, normalized.
+std::optional<PoseUncertainty> UncertaintyOf(const Context& context, const Candidate& chosen) {
+  const TranslationModel model = chosen.start.model;
+  const TwoViewLocalAnalysis pixels_only =
+      AnalyzeTwoView(ObservationsOf(context, chosen.inliers, /*with_prior=*/false), model, chosen.state);
+  if (!context.prior) return TwoViewUncertainty(pixels_only, model, context.declared);
+  const double variance = context.selection.pixel_sigma_px * context.selection.pixel_sigma_px;
+  const Eigen::MatrixXd prior_information = PosePriorInformation(*context.prior, model, chosen.state) / variance;
+  return TwoViewUncertainty(pixels_only, model, context.declared, &prior_information);
 }
 
-TranslationModel RefinementModel(EstimationMethod method) {
-  switch (method) {
-    case EstimationMethod::kPureRotation:
-      return TranslationModel::kZero;
-    case EstimationMethod::kHomography:
-      return TranslationModel::kPlanar;
-    default:
-      return TranslationModel::kUnitNorm;
-  }
-}
-
-// The plane w^T p = 1 (initial frame) nearest to the inlier points in least
-// squares. Precondition: the plane does not pass through the initial camera
-// centre (it is seen, so it does not).
-Eigen::Vector3d FitPlaneThroughOrigin(const std::vector<Eigen::Vector3d>& points, const std::vector<bool>& inliers) {
-  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-  for (size_t i = 0; i < points.size(); ++i) {
-    if (!inliers[i]) continue;
-    normal += points[i] * points[i].transpose();
-    rhs += points[i];
-  }
-  return normal.ldlt().solve(rhs);
-}
-
-TwoViewCandidate RefineFrom(const UnifiedCamera& camera, const EstimationProblem& problem,
-                            const std::vector<BearingPair>& pairs, const ModelFit& fit, const LinearEstimate& linear,
-                            const EstimationOptions& options) {
-  TwoViewCandidate candidate;
-  candidate.fit = fit;
-  candidate.linear = linear;
-  candidate.inliers = linear.inliers;
-  candidate.state = {linear.pose.R_initial_desired, linear.pose.t_initial_desired, linear.points_initial};
-  const TranslationModel model = RefinementModel(fit.method);
-  if (model == TranslationModel::kPlanar) {
-    candidate.state.plane_initial = FitPlaneThroughOrigin(candidate.state.points_initial, candidate.inliers);
-    for (size_t i = 0; i < pairs.size(); ++i) {
-      if (candidate.inliers[i])
-        candidate.state.points_initial[i] = pairs[i].initial / candidate.state.plane_initial.dot(pairs[i].initial);
-    }
-  }
-  candidate.start = candidate.state;
-  if (options.refine) {
-    candidate.refinement_iterations =
-        RefineAndReclassify(camera, problem, pairs, model, options, &candidate.state, &candidate.inliers);
-  }
-  // The reprojection residuals are the distances to the fitted model in the
-  // joint image space, what GRIC weighs.
-  candidate.residuals_px.resize(pairs.size());
-  for (size_t i = 0; i < pairs.size(); ++i) {
-    candidate.residuals_px[i] =
-        TwoViewResidual(camera, candidate.state.R_initial_desired, candidate.state.t_initial_desired,
-                        candidate.state.points_initial[i], problem.pixels_initial[i], problem.pixels_desired[i])
-            .norm();
-  }
-  const double threshold_squared = options.ransac_threshold_px * options.ransac_threshold_px;
-  for (double r : candidate.residuals_px) candidate.msac += std::min(r * r, threshold_squared);
-  return candidate;
-}
-
-// The linear starts of a fit: each usable hypothesis decomposed by
-// cheirality, and for a plane both decompositions that survive it.
-std::vector<LinearEstimate> LinearStarts(const ModelFit& fit, const std::vector<BearingPair>& pairs,
-                                         std::optional<Error>* first_error) {
-  std::vector<ModelFit> hypotheses = {fit};
-  hypotheses.insert(hypotheses.end(), fit.runners_up.begin(), fit.runners_up.end());
-  std::vector<LinearEstimate> starts;
-  for (const ModelFit& hypothesis : hypotheses) {
-    Result<LinearEstimate> linear = LinearFromFit(hypothesis, pairs);
-    if (!linear) {
-      if (!*first_error) *first_error = linear.error();
-      continue;
-    }
-    starts.push_back(*linear);
-    if (!linear->alternative) continue;
-    LinearEstimate other = *linear;
-    other.pose = *linear->alternative;
-    other.alternative = linear->pose;
-    other.inliers = CountInFront(other.pose, pairs, hypothesis.inliers).kept;
-    other.points_initial = TriangulateAll(other.pose, pairs);
-    starts.push_back(std::move(other));
-  }
-  return starts;
-}
-
-// Refines every start and keeps the lowest MSAC cost; for a plane the other
-// refined decomposition becomes the reported alternative.
-Result<TwoViewCandidate> BuildCandidate(const UnifiedCamera& camera, const EstimationProblem& problem,
-                                        const std::vector<BearingPair>& pairs, const ModelFit& fit,
-                                        const EstimationOptions& options) {
-  std::optional<Error> first_error;
-  const std::vector<LinearEstimate> starts = LinearStarts(fit, pairs, &first_error);
-  if (starts.empty()) return *first_error;
-  std::vector<TwoViewCandidate> refined;
-  for (const LinearEstimate& start : starts) refined.push_back(RefineFrom(camera, problem, pairs, fit, start, options));
-  size_t best = 0;
-  for (size_t k = 1; k < refined.size(); ++k) {
-    if (refined[k].msac < refined[best].msac) best = k;
-  }
-  TwoViewCandidate chosen = std::move(refined[best]);
-  if (chosen.linear.alternative) {
-    for (size_t k = 0; k < refined.size(); ++k) {
-      const bool is_other =
-          k != best &&
-          (refined[k].linear.pose.R_initial_desired - chosen.linear.alternative->R_initial_desired).norm() < 1e-12;
-      if (is_other)
-        chosen.linear.alternative =
-            RelativePose{refined[k].state.R_initial_desired, refined[k].state.t_initial_desired};
-    }
-  }
-  return chosen;
-}
-
-// The pixel noise for GRIC between structure and rotation, estimated from the
-// refined structure (the most general model, Torr 1998 §4): its inlier
-// residuals have 4n - (5 + 3n) = n - 5 degrees of freedom. With too few
-// points to estimate it, the noise the options assume.
-double NoiseSigmaPx(const TwoViewCandidate& structure, const EstimationOptions& options) {
-  constexpr int kMinPointsForNoiseEstimate = 8;
-  constexpr double kMinSigmaPx = 0.01;  // noise-free data: keep the criterion finite
-  double sum_squared = 0.0;
-  int n = 0;
-  for (size_t i = 0; i < structure.inliers.size(); ++i) {
-    if (!structure.inliers[i]) continue;
-    sum_squared += structure.residuals_px[i] * structure.residuals_px[i];
-    ++n;
-  }
-  if (n < kMinPointsForNoiseEstimate) return options.expected_noise_px;
-  return std::max(std::sqrt(sum_squared / (n - 5)), kMinSigmaPx);
-}
-
-RelativePoseEstimate ToEstimate(const UnifiedCamera& camera, const EstimationProblem& problem,
-                                TwoViewCandidate candidate) {
+RelativePoseEstimate ToEstimate(const Context& context, const Hypotheses& hypotheses, EstimationMethod method) {
+  const Candidate& chosen = *hypotheses.reported.front();
   RelativePoseEstimate estimate;
-  estimate.method = candidate.fit.method;
-  estimate.has_depth = candidate.fit.method != EstimationMethod::kPureRotation;
-  estimate.ambiguous = candidate.linear.ambiguous;
-  if (candidate.linear.alternative) {
-    estimate.alternative_R_initial_desired = candidate.linear.alternative->R_initial_desired;
-    estimate.alternative_t_initial_desired = candidate.linear.alternative->t_initial_desired;
+  estimate.method = method;
+  estimate.has_depth = chosen.start.model != TranslationModel::kZero;
+  estimate.refinement_iterations = chosen.iterations;
+  FillInliers(chosen.inliers, &estimate);
+  for (size_t i = 0; i < chosen.inliers.size(); ++i) {
+    if (!chosen.inliers[i]) estimate.rejected.push_back(static_cast<int>(i));
   }
-  estimate.refinement_iterations = candidate.refinement_iterations;
-  FillInliers(candidate.inliers, &estimate);
-  const std::vector<int> indices = InlierIndices(candidate.inliers);
-  const TwoViewState& start = candidate.start;
-  const Rms linear_rms =
-      ReprojectionRms(camera, problem, start.R_initial_desired, start.t_initial_desired, start.points_initial, indices);
+  const std::vector<int> indices = InlierIndices(chosen.inliers);
+  const TwoViewState& start = chosen.start.state;
+  const Rms linear_rms = ReprojectionRms(context.camera, context.problem, start.R_initial_desired,
+                                         start.t_initial_desired, start.points_initial, indices);
   estimate.linear_rms_initial_px = linear_rms.initial;
   estimate.linear_rms_desired_px = linear_rms.desired;
-  TwoViewState& state = candidate.state;
-  const Rms rms =
-      ReprojectionRms(camera, problem, state.R_initial_desired, state.t_initial_desired, state.points_initial, indices);
+  const Rms rms = ReprojectionRms(context.camera, context.problem, chosen.state.R_initial_desired,
+                                  chosen.state.t_initial_desired, chosen.state.points_initial, indices);
   estimate.rms_initial_px = rms.initial;
   estimate.rms_desired_px = rms.desired;
-  estimate.R_initial_desired = state.R_initial_desired;
-  estimate.t_initial_desired = state.t_initial_desired;
-  estimate.points_initial = std::move(state.points_initial);
-  if (problem.camera_distance_m && estimate.has_depth) {
+  estimate.R_initial_desired = chosen.state.R_initial_desired;
+  estimate.t_initial_desired = chosen.state.t_initial_desired;
+  estimate.points_initial = chosen.state.points_initial;
+  for (const Candidate* hypothesis : hypotheses.reported) {
+    estimate.hypotheses.push_back({hypothesis->state.R_initial_desired, hypothesis->state.t_initial_desired,
+                                   hypothesis->Cost(), hypothesis->prior_cost,
+                                   RmsPx(context, hypothesis->state, InlierIndices(hypothesis->inliers))});
+  }
+  estimate.ambiguous = hypotheses.ambiguous;
+  if (hypotheses.ambiguous) {
+    estimate.alternative_R_initial_desired = hypotheses.reported[1]->state.R_initial_desired;
+    estimate.alternative_t_initial_desired = hypotheses.reported[1]->state.t_initial_desired;
+  }
+  estimate.uncertainty = UncertaintyOf(context, chosen);
+  if (estimate.uncertainty && !context.problem.measurement_noise) {
+    estimate.uncertainty->pixel_sigma_estimated_px = context.selection.pixel_sigma_px;
+  }
+  if (context.prior) {
+    estimate.prior = PriorUseOf(*context.problem.pose_prior, *context.prior, chosen, hypotheses.resolved_by_prior);
+  }
+  if (context.problem.camera_distance_m && estimate.has_depth) {
     // Shen–Chesi (44): the estimated distance alpha between the camera centres fixes the scale.
-    const double scale = *problem.camera_distance_m / estimate.t_initial_desired.norm();
+    const double scale = *context.problem.camera_distance_m / estimate.t_initial_desired.norm();
     estimate.t_initial_desired *= scale;
     for (Eigen::Vector3d& p : estimate.points_initial) p *= scale;
+    for (PoseHypothesis& hypothesis : estimate.hypotheses) hypothesis.t_initial_desired *= scale;
+    if (estimate.alternative_t_initial_desired) *estimate.alternative_t_initial_desired *= scale;
     estimate.metric = true;
   }
   return estimate;
 }
 
-// Model selection: RANSAC fits of the essential matrix, the homography and
-// the pure rotation, then the choice below. Comparing after refinement
-// matters: on weak geometry (nine points, a narrow target) the linear
-// eight-point residuals are pixels, the refined ones the noise.
+// The cost above which a start of `model` is not refined further
+// (kGiveUpFactor): that of the best candidate of the richest model so far
+// plus the factor times the quantile of the test between the two models, or
+// times the ambiguity threshold within one model (no revision brings it into
+// the hypotheses).
+double GiveUpAbove(const std::vector<Candidate>& candidates, TwoViewModel model, int n) {
+  double limit = HUGE_VAL;
+  for (const Candidate& candidate : candidates) {
+    const TwoViewModel richer = ModelOf(candidate.start.model);
+    if (static_cast<int>(richer) < static_cast<int>(model)) continue;
+    const double margin = richer == model ? 2.0 * std::log(kAmbiguityLikelihoodRatio)
+                                          : ChiSquareQuantile(ModelParameterCount(richer, n) -
+                                                                  ModelParameterCount(model, n),
+                                                              kModelTestTailProbability);
+    limit = std::min(limit, candidate.data_cost + kGiveUpFactor * margin);
+  }
+  return limit;
+}
+
+// The model the tests choose among the candidates' best costs.
+std::optional<TwoViewModel> ChooseAmong(const std::vector<Candidate>& candidates, int n) {
+  ModelCosts costs;
+  for (const Candidate& candidate : candidates) {
+    std::optional<double>* slot = nullptr;
+    switch (ModelOf(candidate.start.model)) {
+      case TwoViewModel::kRotation:
+        slot = &costs.rotation;
+        break;
+      case TwoViewModel::kPlane:
+        slot = &costs.plane;
+        break;
+      case TwoViewModel::kGeneral:
+        slot = &costs.general;
+        break;
+    }
+    if (!*slot || candidate.data_cost < **slot) *slot = candidate.data_cost;
+  }
+  return ChooseModel(costs, n);
+}
+
+// Each candidate refined again from where it stands, as `model` (the prior
+// joining, or a plane's points set free), keeping those that keep the
+// inliers their own model needs.
+std::vector<Candidate> RefineAgain(const Context& context, const std::vector<const Candidate*>& from,
+                                   TranslationModel model) {
+  std::vector<Candidate> refined;
+  for (const Candidate* candidate : from) {
+    const RefinementStart start{model, candidate->start.source, candidate->state, candidate->inliers};
+    Candidate again = RefineStart(context, start);
+    if (again.NumInliers() >= MinInliersOf(candidate->start.model) && std::isfinite(again.data_cost)) {
+      refined.push_back(std::move(again));
+    }
+  }
+  return refined;
+}
+
+std::vector<const Candidate*> PointersTo(const std::vector<Candidate>& candidates) {
+  std::vector<const Candidate*> pointers;
+  for (const Candidate& candidate : candidates) pointers.push_back(&candidate);
+  return pointers;
+}
+
 }  // namespace
 
 Result<RelativePoseEstimate> EstimateFromTwoViews(const UnifiedCamera& camera, const EstimationProblem& problem,
                                                   const EstimationOptions& options) {
   const std::vector<BearingPair> pairs = BackProjectAll(camera, problem);
-  std::vector<Eigen::Vector3d> bearings_initial, bearings_desired;
-  for (const BearingPair& pair : pairs) {
-    bearings_initial.push_back(pair.initial);
-    bearings_desired.push_back(pair.desired);
-  }
-  const Conditioning conditioning{VirtualPlaneConditioning(bearings_initial),
-                                  VirtualPlaneConditioning(bearings_desired)};
-  const std::vector<ModelFit> fits =
-      UsableFits({FitEssential(pairs, conditioning, options), FitPlane(pairs, conditioning, options),
-                  FitPureRotation(pairs, options)});
+  const MeasurementNoise stated = problem.measurement_noise.value_or(kDefaultMeasurementNoise);
+  const NoiseModel declared = ResolveNoise(stated, problem.camera);
+  Context context{camera, problem, pairs, options, declared, declared, ChiSquareQuantile(4, kInlierTailProbability),
+                  std::nullopt};
+  const double linear_threshold = LinearThresholdPx(stated);
+  const LinearFits fits = FitLinearModels(pairs, linear_threshold, options);
   const int n = static_cast<int>(pairs.size());
-  if (n < kMinCorrespondencesEssential && !ExplainsAll(fits, pairs, options)) {
+  if (n < kMinCorrespondencesEssential && !PlaneOrRotationExplainsAll(fits, pairs, linear_threshold)) {
     return MakeError(ErrorCode::kTooFewCorrespondences,
                      std::to_string(n) +
                          " correspondences are not all explained by a plane or a pure rotation; a "
                          "general scene needs at least " +
                          std::to_string(kMinCorrespondencesEssential));
   }
-  if (fits.empty()) {
+  if (!fits.essential && !fits.homography && !fits.rotation) {
     return MakeError(ErrorCode::kTooFewInliers,
                      "no model (essential: 8, homography: 4, rotation: 4) kept enough inliers among " +
                          std::to_string(n) + " correspondences");
   }
-  // Every usable model is refined (Torr's GRIC wants maximum-likelihood
-  // residuals: the linear eight-point ones on weak geometry are pixels where
-  // the refined ones are the noise), then GRIC chooses among the general
-  // structure (d = 3, k = 5), the plane (d = 2, k = 8; a plane is a critical
-  // surface of the general model) and the pure rotation (d = 2, k = 3), with
-  // the noise estimated from the refined general structure.
-  std::vector<TwoViewCandidate> candidates;
-  std::optional<Error> first_error;
-  const TwoViewCandidate* general = nullptr;
-  for (const ModelFit& fit : fits) {
-    Result<TwoViewCandidate> candidate = BuildCandidate(camera, problem, pairs, fit, options);
-    if (!candidate) {
-      if (!first_error) first_error = candidate.error();
-      continue;
-    }
-    candidates.push_back(std::move(candidate.value()));
+  // Pass 1, the pixels alone: every start refined, the noise the data show,
+  // the model.
+  std::vector<Candidate> candidates;
+  std::vector<RefinementStart> starts = RefinementStarts(fits, pairs);
+  // Richest model first (TwoViewModel is in order of complexity).
+  std::stable_sort(starts.begin(), starts.end(), [](const RefinementStart& a, const RefinementStart& b) {
+    return static_cast<int>(ModelOf(a.model)) > static_cast<int>(ModelOf(b.model));
+  });
+  for (const RefinementStart& start : starts) {
+    if (start.model == TranslationModel::kUnitNorm && n < kMinCorrespondencesEssential) continue;
+    Candidate candidate = RefineStart(context, start, GiveUpAbove(candidates, ModelOf(start.model), n));
+    if (Usable(candidate)) candidates.push_back(std::move(candidate));
   }
-  if (candidates.empty()) return *first_error;
-  for (const TwoViewCandidate& candidate : candidates) {
-    if (candidate.fit.method == EstimationMethod::kEssential) general = &candidate;
-  }
-  const double sigma = general ? NoiseSigmaPx(*general, options) : options.expected_noise_px;
-  size_t best = 0;
-  double best_gric = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < candidates.size(); ++k) {
-    const double gric = Gric(candidates[k].residuals_px, sigma, GricModelOf(candidates[k].fit.method));
-    if (gric < best_gric) {
-      best_gric = gric;
-      best = k;
+  if (!problem.measurement_noise) {
+    if (const std::optional<double> sigma = EstimateSigma(candidates, declared)) {
+      context.selection.pixel_sigma_px = *sigma;
+      for (Candidate& candidate : candidates) Score(context, &candidate);
     }
   }
-  return ToEstimate(camera, problem, std::move(candidates[best]));
+  const std::optional<TwoViewModel> model = ChooseAmong(candidates, n);
+  if (!model) {
+    return MakeError(ErrorCode::kNoSolutionInFront,
+                     "no decomposition of the fitted models puts enough points in front of both cameras");
+  }
+  std::vector<const Candidate*> minima;
+  for (const Candidate& candidate : candidates) {
+    if (ModelOf(candidate.start.model) == *model) minima.push_back(&candidate);
+  }
+  // Pass 2: the prior joins the refinement of the chosen model's minima.
+  std::vector<Candidate> with_prior;
+  context.prior = RefinementPrior(problem, context.selection);
+  if (context.prior) {
+    with_prior = RefineAgain(context, minima, minima.front()->start.model);
+    if (!with_prior.empty()) minima = PointersTo(with_prior);
+  }
+  Hypotheses hypotheses = CompareHypotheses(minima, context);
+  // A plane's hypotheses polished with free points (kMinPointsToPolish); the
+  // plane decided which hypotheses there are.
+  std::vector<Candidate> polished;
+  if (*model == TwoViewModel::kPlane && n >= kMinPointsToPolish && options.refine) {
+    polished.reserve(hypotheses.reported.size());
+    for (const Candidate* hypothesis : hypotheses.reported) {
+      std::vector<Candidate> again = RefineAgain(context, {hypothesis}, TranslationModel::kUnitNorm);
+      polished.push_back(again.empty() ? *hypothesis : std::move(again.front()));
+    }
+    hypotheses = Polished(hypotheses, polished);
+  }
+  return ToEstimate(context, hypotheses, MethodOf(*model));
 }
 
 }  // namespace vsplan

@@ -1,6 +1,7 @@
 #include "two_view_refinement.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -48,6 +49,69 @@ struct TwoViewStep {
   std::vector<PointVector> points;  // 2 (ray tangent) or 3 each
 };
 
+int PointDofOf(TranslationModel model) { return model == TranslationModel::kUnitNorm ? 3 : 2; }
+
+// The Jacobians of correspondence j's residual with respect to the pose
+// parameters (rotation 3, translation tangent 2, plane 3, as the model has
+// them) and to its point, padded to three point parameters: a ray-tangent
+// point (2 parameters) has a zero third column. False when not projectable.
+bool PointJacobians(const UnifiedCamera& camera, TranslationModel model, const TwoViewState& state,
+                    const Eigen::Vector3d& point, ResidualCameraMatrix* J_camera, Eigen::Matrix<double, 4, 3>* J_point) {
+  Eigen::Matrix<double, 4, 9> J;
+  if (!TwoViewResidualJacobian(camera, state.R_initial_desired, state.t_initial_desired, point, &J)) return false;
+  const int camera_dof = PoseParameterCount(model);
+  J_camera->resize(4, camera_dof);
+  J_camera->leftCols(3) = J.leftCols(3);
+  if (camera_dof >= 5) J_camera->middleCols(3, 2) = J.middleCols(3, 3) * TangentBasis(state.t_initial_desired.normalized());
+  J_point->setZero();
+  if (model == TranslationModel::kPlanar) {
+    // p = g / (w^T g) for the ray g = p / |p|: dp/dw = -p p^T and, for a
+    // tangent step of g, dp/dg = (I - p w^T) / (w^T g).
+    const Eigen::Vector3d& w = state.plane_initial;
+    const Eigen::Vector3d g = point.normalized();
+    J_camera->rightCols(3) = -J.rightCols(3) * point * point.transpose();
+    J_point->leftCols(2) =
+        J.rightCols(3) * (Eigen::Matrix3d::Identity() - point * w.transpose()) * TangentBasis(g) / w.dot(g);
+  } else if (PointDofOf(model) == 2) {
+    J_point->leftCols(2) = J.rightCols(3) * TangentBasis(point);
+  } else {
+    *J_point = J.rightCols(3);
+  }
+  return true;
+}
+
+// The inverse of the right Jacobian of SO(3) (Chirikjian 2011 eq. 10.86):
+// Log(R Exp(d)) = Log(R) + Jr^-1(Log R) d + O(|d|^2).
+Eigen::Matrix3d InverseRightJacobianSO3(const Eigen::Vector3d& phi) {
+  const double angle = phi.norm();
+  const Eigen::Matrix3d K = Skew(phi);
+  // 1 / theta^2 - (1 + cos theta) / (2 theta sin theta) -> 1/12 as theta -> 0.
+  const double c = angle < 1e-4 ? 1.0 / 12.0 + angle * angle / 720.0
+                                : 1.0 / (angle * angle) - (1.0 + std::cos(angle)) / (2.0 * angle * std::sin(angle));
+  return Eigen::Matrix3d::Identity() + 0.5 * K + c * K * K;
+}
+
+// The prior's residuals and their Jacobian with respect to the pose
+// parameters (rotation 3, then the translation tangent 2 when the model has
+// one): rows 0-2 rotation, 3-5 direction.
+struct PriorTerms {
+  Eigen::Matrix<double, 6, 1> residual = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 5> jacobian = Eigen::Matrix<double, 6, 5>::Zero();
+};
+
+PriorTerms EvaluatePrior(const TwoViewPosePrior& prior, TranslationModel model, const TwoViewState& state) {
+  PriorTerms terms;
+  const Eigen::Vector3d phi = LogSO3(prior.R_initial_desired.transpose() * state.R_initial_desired);
+  terms.residual.head<3>() = prior.rotation_weight_px_per_rad * phi;
+  terms.jacobian.topLeftCorner<3, 3>() = prior.rotation_weight_px_per_rad * InverseRightJacobianSO3(phi);
+  if (model != TranslationModel::kZero && prior.direction_weight_px > 0.0) {
+    const Eigen::Vector3d t = state.t_initial_desired.normalized();
+    terms.residual.tail<3>() = prior.direction_weight_px * (t - prior.direction_initial);
+    terms.jacobian.bottomRightCorner<3, 2>() = prior.direction_weight_px * TangentBasis(t);
+  }
+  return terms;
+}
+
 class TwoViewProblem {
  public:
   TwoViewProblem(const TwoViewObservations& observations, TranslationModel model)
@@ -56,11 +120,12 @@ class TwoViewProblem {
   double Cost(const TwoViewState& state) const {
     double cost = 0.0;
     for (int j : observations_.indices) {
-      cost += TwoViewResidual(*observations_.camera, state.R_initial_desired, state.t_initial_desired,
-                              state.points_initial[j], (*observations_.pixels_initial)[j],
-                              (*observations_.pixels_desired)[j])
-                  .squaredNorm();
+      cost += Weight(j) * TwoViewResidual(*observations_.camera, state.R_initial_desired, state.t_initial_desired,
+                                          state.points_initial[j], (*observations_.pixels_initial)[j],
+                                          (*observations_.pixels_desired)[j])
+                              .squaredNorm();
     }
+    cost += PosePriorCost(observations_.prior, model_, state);
     return std::isfinite(cost) ? cost : kInfinity;
   }
 
@@ -148,65 +213,45 @@ class TwoViewProblem {
   // increment is zero and every inverse is a fixed-size 3x3 one.
   NormalBlocks BuildBlocks(const TwoViewState& state) const {
     const int camera_dof = CameraDof();
-    const int point_dof = PointDof();
-    const Eigen::Matrix<double, 3, 2> translation_basis = TangentBasis(state.t_initial_desired.normalized());
     NormalBlocks blocks;
     blocks.U = CameraMatrix::Zero(camera_dof, camera_dof);
     blocks.gradient_camera = CameraVector::Zero(camera_dof);
     blocks.points.resize(state.points_initial.size());
     for (int j : observations_.indices) {
       const Eigen::Vector3d& point = state.points_initial[j];
-      Eigen::Matrix<double, 4, 9> J;
-      if (!TwoViewResidualJacobian(*observations_.camera, state.R_initial_desired, state.t_initial_desired, point,
-                                   &J)) {
+      ResidualCameraMatrix J_camera;
+      Eigen::Matrix<double, 4, 3> J_point;
+      if (!PointJacobians(*observations_.camera, model_, state, point, &J_camera, &J_point)) {
         blocks.valid = false;
         return blocks;
       }
       const Eigen::Vector4d r =
           TwoViewResidual(*observations_.camera, state.R_initial_desired, state.t_initial_desired, point,
                           (*observations_.pixels_initial)[j], (*observations_.pixels_desired)[j]);
-      ResidualCameraMatrix J_camera(4, camera_dof);
-      J_camera.leftCols(3) = J.leftCols(3);
-      if (camera_dof >= 5) J_camera.middleCols(3, 2) = J.middleCols(3, 3) * translation_basis;
-      Eigen::Matrix<double, 4, 3> J_point = Eigen::Matrix<double, 4, 3>::Zero();
-      if (model_ == TranslationModel::kPlanar) {
-        // p = g / (w^T g) for the ray g = p / |p|: dp/dw = -p p^T and, for a
-        // tangent step of g, dp/dg = (I - p w^T) / (w^T g).
-        const Eigen::Vector3d& w = state.plane_initial;
-        const Eigen::Vector3d g = point.normalized();
-        J_camera.rightCols(3) = -J.rightCols(3) * point * point.transpose();
-        J_point.leftCols(2) =
-            J.rightCols(3) * (Eigen::Matrix3d::Identity() - point * w.transpose()) * TangentBasis(g) / w.dot(g);
-      } else if (point_dof == 2) {
-        J_point.leftCols(2) = J.rightCols(3) * TangentBasis(point);
-      } else {
-        J_point = J.rightCols(3);
-      }
-      blocks.U.noalias() += J_camera.transpose() * J_camera;
-      blocks.gradient_camera.noalias() -= J_camera.transpose() * r;
+      const double w = Weight(j);
+      blocks.U.noalias() += w * J_camera.transpose() * J_camera;
+      blocks.gradient_camera.noalias() -= w * J_camera.transpose() * r;
       PointBlock& block = blocks.points[j];
-      block.V = J_point.transpose() * J_point;
-      if (point_dof == 2) block.V(2, 2) = 1.0;
-      block.W = J_camera.transpose() * J_point;
-      block.gradient = -J_point.transpose() * r;
+      block.V = w * J_point.transpose() * J_point;
+      if (PointDof() == 2) block.V(2, 2) = 1.0;
+      block.W = w * J_camera.transpose() * J_point;
+      block.gradient = -w * J_point.transpose() * r;
     }
+    if (observations_.prior != nullptr) AddPrior(*observations_.prior, state, &blocks);
     return blocks;
   }
 
-  int PointDof() const { return model_ == TranslationModel::kUnitNorm ? 3 : 2; }
-
-  // Rotation 3, translation tangent 2 (not for kZero), plane 3 (kPlanar).
-  int CameraDof() const {
-    switch (model_) {
-      case TranslationModel::kZero:
-        return 3;
-      case TranslationModel::kUnitNorm:
-        return 5;
-      case TranslationModel::kPlanar:
-        return 8;
-    }
-    return 5;
+  void AddPrior(const TwoViewPosePrior& prior, const TwoViewState& state, NormalBlocks* blocks) const {
+    const PriorTerms terms = EvaluatePrior(prior, model_, state);
+    const int dof = std::min(CameraDof(), 5);
+    const Eigen::MatrixXd J = terms.jacobian.leftCols(dof);
+    blocks->U.topLeftCorner(dof, dof) += J.transpose() * J;
+    blocks->gradient_camera.head(dof) -= J.transpose() * terms.residual;
   }
+
+  int PointDof() const { return PointDofOf(model_); }
+  double Weight(int j) const { return observations_.weights == nullptr ? 1.0 : (*observations_.weights)[j]; }
+  int CameraDof() const { return PoseParameterCount(model_); }
 
   const TwoViewObservations& observations_;
   TranslationModel model_;
@@ -236,19 +281,29 @@ class PoseToModelProblem {
     return cost;
   }
 
-  std::optional<Eigen::Matrix<double, 6, 1>> SolveStep(const PoseState& state, double damping) const {
-    Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
-    Eigen::Matrix<double, 6, 1> gradient = Eigen::Matrix<double, 6, 1>::Zero();
+  // The Gauss–Newton matrix and the gradient -J^T r at `state`; false when
+  // a point cannot be projected.
+  bool Normal(const PoseState& state, Eigen::Matrix<double, 6, 6>* normal,
+              Eigen::Matrix<double, 6, 1>* gradient) const {
+    normal->setZero();
+    gradient->setZero();
     for (int j : indices_) {
       Eigen::Matrix<double, 2, 3> J_projection;
       const auto pixel = camera_.Project(state.R * model_[j] + state.t, &J_projection);
-      if (!pixel) return std::nullopt;
+      if (!pixel) return false;
       Eigen::Matrix<double, 2, 6> J;
       J.leftCols(3) = -J_projection * state.R * Skew(model_[j]);  // R Exp(d) m ~ R m - R [m]x d
       J.rightCols(3) = J_projection;
-      normal += J.transpose() * J;
-      gradient -= J.transpose() * (*pixel - pixels_[j]);
+      *normal += J.transpose() * J;
+      *gradient -= J.transpose() * (*pixel - pixels_[j]);
     }
+    return true;
+  }
+
+  std::optional<Eigen::Matrix<double, 6, 1>> SolveStep(const PoseState& state, double damping) const {
+    Eigen::Matrix<double, 6, 6> normal;
+    Eigen::Matrix<double, 6, 1> gradient;
+    if (!Normal(state, &normal, &gradient)) return std::nullopt;
     Damp(&normal, damping);
     Eigen::Matrix<double, 6, 1> step = normal.ldlt().solve(gradient);
     if (!step.allFinite()) return std::nullopt;
@@ -266,6 +321,92 @@ class PoseToModelProblem {
   const std::vector<Eigen::Vector2d>& pixels_;
   const std::vector<Eigen::Vector3d>& model_;
   const std::vector<int>& indices_;
+};
+
+// d(pixel)/d(fx, fy, cx, cy, xi) of a camera-frame point (the unified
+// projection of camera.h; skew is not propagated).
+Eigen::Matrix<double, 2, kIntrinsicParameterCount> ProjectionIntrinsicsJacobian(const UnifiedCamera& camera,
+                                                                                 const Eigen::Vector3d& p_camera) {
+  const CameraIntrinsics& k = camera.intrinsics();
+  const double rho = p_camera.norm();
+  const double denominator = p_camera.z() + k.xi * rho;
+  const double x = p_camera.x() / denominator;
+  const double y = p_camera.y() / denominator;
+  const double dx_dxi = -x * rho / denominator;
+  const double dy_dxi = -y * rho / denominator;
+  Eigen::Matrix<double, 2, kIntrinsicParameterCount> J;
+  J << x, 0.0, 1.0, 0.0, k.fx * dx_dxi + k.skew * dy_dxi,  //
+      0.0, y, 0.0, 1.0, k.fy * dy_dxi;
+  return J;
+}
+
+// One correspondence's Jacobians at a state, for AnalyzeTwoView.
+struct PointAnalysis {
+  bool valid = false;
+  ResidualCameraMatrix J_camera;
+  Eigen::Matrix<double, 4, 3> J_point;
+  Eigen::Matrix3d V_inverse;
+  IntrinsicsSensitivity J_intrinsics;
+};
+
+bool AnalyzePoint(const UnifiedCamera& camera, TranslationModel model, const TwoViewState& state,
+                  const Eigen::Vector3d& point, PointAnalysis* analysis) {
+  if (!PointJacobians(camera, model, state, point, &analysis->J_camera, &analysis->J_point)) return false;
+  Eigen::Matrix3d V = analysis->J_point.transpose() * analysis->J_point;
+  if (PointDofOf(model) == 2) V(2, 2) = 1.0;
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(V);
+  if (!lu.isInvertible()) return false;
+  analysis->V_inverse = lu.inverse();
+  const Eigen::Vector3d point_desired = state.R_initial_desired.transpose() * (point - state.t_initial_desired);
+  analysis->J_intrinsics.topRows<2>() = ProjectionIntrinsicsJacobian(camera, point);
+  analysis->J_intrinsics.bottomRows<2>() = ProjectionIntrinsicsJacobian(camera, point_desired);
+  return true;
+}
+
+// One point against a fixed pose (RefinePointAlone): the state is the
+// point, stepped as TwoViewProblem steps its points.
+class PointAloneProblem {
+ public:
+  PointAloneProblem(const UnifiedCamera& camera, TranslationModel model, const TwoViewState& pose,
+                    const Eigen::Vector2d& pixel_initial, const Eigen::Vector2d& pixel_desired)
+      : camera_(camera), model_(model), pose_(pose), pixel_initial_(pixel_initial), pixel_desired_(pixel_desired) {}
+
+  double Cost(const Eigen::Vector3d& point) const {
+    const double cost =
+        TwoViewResidual(camera_, pose_.R_initial_desired, pose_.t_initial_desired, point, pixel_initial_, pixel_desired_)
+            .squaredNorm();
+    return std::isfinite(cost) ? cost : kInfinity;
+  }
+
+  std::optional<Eigen::Vector3d> SolveStep(const Eigen::Vector3d& point, double damping) const {
+    ResidualCameraMatrix J_camera;
+    Eigen::Matrix<double, 4, 3> J_point;
+    if (!PointJacobians(camera_, model_, pose_, point, &J_camera, &J_point)) return std::nullopt;
+    const Eigen::Vector4d r =
+        TwoViewResidual(camera_, pose_.R_initial_desired, pose_.t_initial_desired, point, pixel_initial_, pixel_desired_);
+    Eigen::Matrix3d V = J_point.transpose() * J_point;
+    if (PointDofOf(model_) == 2) V(2, 2) = 1.0;
+    Damp(&V, damping);
+    const Eigen::Vector3d step = V.ldlt().solve(-J_point.transpose() * r);
+    if (!step.allFinite()) return std::nullopt;
+    return step;
+  }
+
+  Eigen::Vector3d Apply(const Eigen::Vector3d& point, const Eigen::Vector3d& step) const {
+    if (model_ == TranslationModel::kUnitNorm) return point + step;
+    const Eigen::Vector3d g = point.normalized();
+    const Eigen::Vector3d ray = (g + TangentBasis(g) * step.head<2>()).normalized();
+    return model_ == TranslationModel::kZero ? ray : Eigen::Vector3d(ray / pose_.plane_initial.dot(ray));
+  }
+  double StepNorm(const Eigen::Vector3d& step) const { return step.norm(); }
+  double StateNorm(const Eigen::Vector3d& point) const { return point.norm(); }
+
+ private:
+  const UnifiedCamera& camera_;
+  TranslationModel model_;
+  const TwoViewState& pose_;
+  const Eigen::Vector2d& pixel_initial_;
+  const Eigen::Vector2d& pixel_desired_;
 };
 
 RefinementSummary Summarize(const internal::LmReport& report) {
@@ -306,6 +447,98 @@ RefinementSummary RefineTwoView(const TwoViewObservations& observations, Transla
   return Summarize(internal::MinimizeLevenbergMarquardt(problem, state, max_iterations));
 }
 
+std::vector<double> RobustWeights(const std::vector<Eigen::Vector4d>& residuals, double scale_px) {
+  constexpr double kFarScales = 100.0;
+  std::vector<double> weights(residuals.size());
+  for (size_t i = 0; i < residuals.size(); ++i) {
+    const double ratio2 = residuals[i].allFinite() ? residuals[i].squaredNorm() / (scale_px * scale_px)
+                                                    : kFarScales * kFarScales;
+    weights[i] = 1.0 / (1.0 + ratio2);
+  }
+  return weights;
+}
+
+double PosePriorCost(const TwoViewPosePrior* prior, TranslationModel translation_model, const TwoViewState& state) {
+  if (prior == nullptr) return 0.0;
+  return EvaluatePrior(*prior, translation_model, state).residual.squaredNorm();
+}
+
+Eigen::MatrixXd PosePriorInformation(const TwoViewPosePrior& prior, TranslationModel translation_model,
+                                     const TwoViewState& state) {
+  const int dof = PoseParameterCount(translation_model);
+  const int prior_dof = std::min(dof, 5);
+  const Eigen::MatrixXd J = EvaluatePrior(prior, translation_model, state).jacobian.leftCols(prior_dof);
+  Eigen::MatrixXd information = Eigen::MatrixXd::Zero(dof, dof);
+  information.topLeftCorner(prior_dof, prior_dof) = J.transpose() * J;
+  return information;
+}
+
+int PoseParameterCount(TranslationModel translation_model) {
+  switch (translation_model) {
+    case TranslationModel::kZero:
+      return 3;
+    case TranslationModel::kUnitNorm:
+      return 5;
+    case TranslationModel::kPlanar:
+      return 8;
+  }
+  return 5;
+}
+
+TwoViewLocalAnalysis AnalyzeTwoView(const TwoViewObservations& observations, TranslationModel translation_model,
+                                    const TwoViewState& state) {
+  const UnifiedCamera& camera = *observations.camera;
+  const int dof = PoseParameterCount(translation_model);
+  const size_t n = state.points_initial.size();
+  std::vector<PointAnalysis> points(n);
+  std::vector<bool> fitted(n, false);
+  for (int j : observations.indices) fitted[j] = true;
+  TwoViewLocalAnalysis analysis;
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(dof, dof);
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(dof, kIntrinsicParameterCount);  // reduced J_c^T J_k
+  for (size_t j = 0; j < n; ++j) {
+    PointAnalysis& point = points[j];
+    point.valid = AnalyzePoint(camera, translation_model, state, state.points_initial[j], &point);
+    if (!point.valid) {
+      if (fitted[j]) return analysis;
+      continue;
+    }
+    if (!fitted[j]) continue;
+    const Eigen::MatrixXd JcT_Jp = point.J_camera.transpose() * point.J_point;
+    S += point.J_camera.transpose() * point.J_camera - JcT_Jp * point.V_inverse * JcT_Jp.transpose();
+    b += point.J_camera.transpose() * point.J_intrinsics -
+         JcT_Jp * point.V_inverse * point.J_point.transpose() * point.J_intrinsics;
+  }
+  if (observations.prior != nullptr) S += PosePriorInformation(*observations.prior, translation_model, state);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(S);
+  const Eigen::VectorXd spectrum = eigen.eigenvalues();
+  if (!(spectrum.minCoeff() > 1e-12 * std::max(spectrum.maxCoeff(), 1e-300))) return analysis;
+  analysis.pose_information = S;
+  analysis.pose_sensitivity =
+      -eigen.eigenvectors() * spectrum.cwiseInverse().asDiagonal() * eigen.eigenvectors().transpose() * b;
+  analysis.residual_sensitivity.assign(n, IntrinsicsSensitivity::Zero());
+  for (size_t j = 0; j < n; ++j) {
+    const PointAnalysis& point = points[j];
+    if (!point.valid) continue;
+    // The residual moves with the intrinsics and the pose; the point follows
+    // (its own normal equations): dp = -V^-1 J_p^T (J_k + J_c dc).
+    const IntrinsicsSensitivity moved = point.J_intrinsics + point.J_camera * analysis.pose_sensitivity;
+    analysis.residual_sensitivity[j] = moved - point.J_point * point.V_inverse * point.J_point.transpose() * moved;
+  }
+  analysis.valid = true;
+  return analysis;
+}
+
+Eigen::Vector3d RefinePointAlone(const UnifiedCamera& camera, TranslationModel translation_model,
+                                 const TwoViewState& state, const Eigen::Vector3d& start_point_initial,
+                                 const Eigen::Vector2d& pixel_initial, const Eigen::Vector2d& pixel_desired) {
+  constexpr int kMaxPointIterations = 20;
+  const PointAloneProblem problem(camera, translation_model, state, pixel_initial, pixel_desired);
+  Eigen::Vector3d point = start_point_initial;
+  internal::MinimizeLevenbergMarquardt(problem, &point, kMaxPointIterations);
+  return point;
+}
+
 RefinementSummary RefinePoseToModel(const UnifiedCamera& camera, const std::vector<Eigen::Vector2d>& pixels_initial,
                                     const std::vector<Eigen::Vector3d>& model_desired, const std::vector<int>& indices,
                                     int max_iterations, Eigen::Matrix3d* R_initial_desired,
@@ -316,6 +549,19 @@ RefinementSummary RefinePoseToModel(const UnifiedCamera& camera, const std::vect
   *R_initial_desired = state.R;
   *t_initial_desired = state.t;
   return Summarize(report);
+}
+
+Eigen::Matrix<double, 6, 6> PoseToModelInformation(const UnifiedCamera& camera,
+                                                   const std::vector<Eigen::Vector2d>& pixels_initial,
+                                                   const std::vector<Eigen::Vector3d>& model_desired,
+                                                   const std::vector<int>& indices,
+                                                   const Eigen::Matrix3d& R_initial_desired,
+                                                   const Eigen::Vector3d& t_initial_desired) {
+  const PoseToModelProblem problem(camera, pixels_initial, model_desired, indices);
+  Eigen::Matrix<double, 6, 6> normal;
+  Eigen::Matrix<double, 6, 1> gradient;
+  if (!problem.Normal({R_initial_desired, t_initial_desired}, &normal, &gradient)) normal.setZero();
+  return normal;
 }
 
 }  // namespace vsplan

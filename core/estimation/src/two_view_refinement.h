@@ -40,12 +40,34 @@ struct TwoViewState {
   Eigen::Vector3d plane_initial = Eigen::Vector3d::Zero();
 };
 
+// A Gaussian prior on the pose, added to the cost in its units (px^2) as
+// |w_R Log(R_prior^T R)|^2 + |w_t (t / |t| - d_prior)|^2 (Bishop 2006 §3.3: a
+// Gaussian prior is a quadratic penalty). The weights are the pixel sigma
+// over the prior's sigma, so the cost divided by sigma_px^2 is the negative
+// log posterior. w_t = 0 leaves the translation free (no direction known, or
+// the pure-rotation model).
+struct TwoViewPosePrior {
+  Eigen::Matrix3d R_initial_desired = Eigen::Matrix3d::Identity();
+  double rotation_weight_px_per_rad = 0.0;
+  Eigen::Vector3d direction_initial = Eigen::Vector3d::UnitZ();  // unit prior direction of t
+  double direction_weight_px = 0.0;                              // per unit of chord on the sphere
+};
+
 struct TwoViewObservations {
   const UnifiedCamera* camera = nullptr;
   const std::vector<Eigen::Vector2d>* pixels_initial = nullptr;
   const std::vector<Eigen::Vector2d>* pixels_desired = nullptr;
-  std::vector<int> indices;  // the correspondences that take part (inliers)
+  std::vector<int> indices;                 // the correspondences that take part (inliers)
+  const TwoViewPosePrior* prior = nullptr;  // none when null
+  // Per correspondence, a weight (> 0) on its squared residual: iteratively
+  // reweighted least squares (RobustWeights); all 1 when null.
+  const std::vector<double>* weights = nullptr;
 };
+
+// Cauchy weights 1 / (1 + |r_i|^2 / c^2) of the residuals (Huber & Ronchetti
+// 2009 §7.8; Triggs et al. 2000 §3.3): a correspondence many c off barely
+// pulls the fit. Non-finite residuals get the weight of 100 c.
+std::vector<double> RobustWeights(const std::vector<Eigen::Vector4d>& residuals, double scale_px);
 
 struct RefinementSummary {
   int iterations = 0;
@@ -69,11 +91,64 @@ bool TwoViewResidualJacobian(const UnifiedCamera& camera, const Eigen::Matrix3d&
 RefinementSummary RefineTwoView(const TwoViewObservations& observations, TranslationModel translation_model,
                                 int max_iterations, TwoViewState* state);
 
+// The prior's share of the cost at `state` (px^2, as the refinement's cost);
+// 0 without a prior.
+double PosePriorCost(const TwoViewPosePrior* prior, TranslationModel translation_model, const TwoViewState& state);
+
+// The prior's share of the Gauss–Newton matrix over the pose parameters
+// (PoseParameterCount square, px^2 per parameter^2).
+Eigen::MatrixXd PosePriorInformation(const TwoViewPosePrior& prior, TranslationModel translation_model,
+                                     const TwoViewState& state);
+
+// Number of pose (camera) parameters of a model: rotation 3, translation
+// direction 2 (not for kZero), plane 3 (kPlanar only).
+int PoseParameterCount(TranslationModel translation_model);
+
+// Local first-order analysis of a refined state (Triggs et al. 2000 §6, §9):
+// the information matrix of the pose marginalized over the points (the Schur
+// complement S = U - W V^-1 W^T of the undamped Gauss–Newton matrix, prior
+// included), and how the minimum moves with the intrinsics (fx, fy, cx, cy):
+// by the implicit-function theorem dx/dk = -(J^T J)^-1 J^T J_k, and the
+// residual of correspondence i changes by dr_i/dk = J_k,i + J_i dx/dk (what
+// the refinement cannot absorb). Correspondences outside `indices` get the
+// sensitivity of their point refined alone against the moved pose.
+// The intrinsics whose error is propagated: fx, fy, cx, cy (px) and xi.
+inline constexpr int kIntrinsicParameterCount = 5;
+using IntrinsicsSensitivity = Eigen::Matrix<double, 4, kIntrinsicParameterCount>;
+
+struct TwoViewLocalAnalysis {
+  bool valid = false;                // false when a fitted point cannot be projected or S is singular
+  Eigen::MatrixXd pose_information;  // S = J^T J reduced, px^2 per parameter^2 (covariance: sigma_px^2 S^-1)
+  Eigen::MatrixXd pose_sensitivity;  // d(pose parameters)/d(fx, fy, cx, cy, xi): PoseParameterCount x 5
+  // Per correspondence, d(r_i)/d(fx, fy, cx, cy, xi) (rows: initial u, v,
+  // desired u, v); zero for a correspondence that cannot be projected.
+  std::vector<IntrinsicsSensitivity> residual_sensitivity;
+};
+TwoViewLocalAnalysis AnalyzeTwoView(const TwoViewObservations& observations, TranslationModel translation_model,
+                                    const TwoViewState& state);
+
+// The point of one correspondence refined alone against a fixed pose
+// (kUnitNorm: a free point; kPlanar: on the state's plane; kZero: a
+// direction). Used to judge a correspondence the pose was not fitted to.
+Eigen::Vector3d RefinePointAlone(const UnifiedCamera& camera, TranslationModel translation_model,
+                                 const TwoViewState& state, const Eigen::Vector3d& start_point_initial,
+                                 const Eigen::Vector2d& pixel_initial, const Eigen::Vector2d& pixel_desired);
+
 // Pose-only refinement against a known model: minimize the initial-view pixel
 // error of p_initial = R m + t over (R, t) for model points m (desired frame).
 RefinementSummary RefinePoseToModel(const UnifiedCamera& camera, const std::vector<Eigen::Vector2d>& pixels_initial,
                                     const std::vector<Eigen::Vector3d>& model_desired, const std::vector<int>& indices,
                                     int max_iterations, Eigen::Matrix3d* R_initial_desired,
                                     Eigen::Vector3d* t_initial_desired);
+
+// The Gauss–Newton information (J^T J, px^2 per parameter^2) of
+// RefinePoseToModel's problem at (R, t): rotation 3 (R <- R Exp(d)), then
+// translation 3 (m).
+Eigen::Matrix<double, 6, 6> PoseToModelInformation(const UnifiedCamera& camera,
+                                                   const std::vector<Eigen::Vector2d>& pixels_initial,
+                                                   const std::vector<Eigen::Vector3d>& model_desired,
+                                                   const std::vector<int>& indices,
+                                                   const Eigen::Matrix3d& R_initial_desired,
+                                                   const Eigen::Vector3d& t_initial_desired);
 
 }  // namespace vsplan

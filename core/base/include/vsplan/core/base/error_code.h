@@ -27,8 +27,11 @@ enum class ErrorCode {
   kInvalidConstraint,      // a constraint value is non-finite, negative or a zero normal
   kInvalidPlannerOptions,  // degree out of range, non-positive time limit or sample period
   kMethodUnsupported,      // the planner cannot plan this scene (e.g. pbvs without metric pose)
+  // Input validation (added later; codes are never renumbered).
+  kInvalidPosePrior,         // pose_prior: R not a rotation, non-finite, sigma not positive
+  kInvalidMeasurementNoise,  // measurement_noise: sigma not positive, relative error not in [0, 0.5)
 };
-inline constexpr ErrorCode kLastErrorCode = ErrorCode::kMethodUnsupported;
+inline constexpr ErrorCode kLastErrorCode = ErrorCode::kInvalidMeasurementNoise;
 
 constexpr std::string_view ErrorCodeName(ErrorCode code) {
   switch (code) {
@@ -64,6 +67,10 @@ constexpr std::string_view ErrorCodeName(ErrorCode code) {
       return "invalid_planner_options";
     case ErrorCode::kMethodUnsupported:
       return "method_unsupported";
+    case ErrorCode::kInvalidPosePrior:
+      return "invalid_pose_prior";
+    case ErrorCode::kInvalidMeasurementNoise:
+      return "invalid_measurement_noise";
   }
   return "unknown";
 }
