@@ -14,6 +14,8 @@ int HttpStatusOf(const Error& error) {
     case ErrorCode::kInvalidScale:
     case ErrorCode::kInvalidConstraint:
     case ErrorCode::kInvalidPlannerOptions:
+    case ErrorCode::kInvalidPosePrior:
+    case ErrorCode::kInvalidMeasurementNoise:
       return 400;
     case ErrorCode::kTooFewCorrespondences:  // validation (a field) or an estimation outcome (none)
       return error.field.empty() ? 422 : 400;

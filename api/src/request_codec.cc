@@ -28,9 +28,36 @@ std::optional<Correspondence> ReadCorrespondence(const Field& field) {
   return checkpoint.Checked(correspondence);
 }
 
+std::optional<PosePrior> ReadPosePrior(const Field& field) {
+  const ViolationCheckpoint checkpoint(field);
+  const ObjectReader object(field,
+                            {"R_initial_desired", "t_initial_desired", "rotation_sigma_deg", "translation_sigma_m"});
+  if (!object.present()) return std::nullopt;
+  PosePrior prior;
+  prior.R_initial_desired = ReadMatrix3Rows(object.Required("R_initial_desired")).value_or(Eigen::Matrix3d::Identity());
+  prior.t_initial_desired_m = ReadVector3(object.Required("t_initial_desired")).value_or(Eigen::Vector3d::Zero());
+  prior.rotation_sigma_deg = ReadNumber(object.Required("rotation_sigma_deg"), NumberRange::Positive()).value_or(1.0);
+  prior.translation_sigma_m = ReadNumber(object.Required("translation_sigma_m"), NumberRange::Positive()).value_or(1.0);
+  return checkpoint.Checked(prior);
+}
+
+std::optional<MeasurementNoise> ReadMeasurementNoise(const Field& field) {
+  const ViolationCheckpoint checkpoint(field);
+  const ObjectReader object(field, {"pixel_sigma_px", "intrinsics_relative_sigma"});
+  if (!object.present()) return std::nullopt;
+  MeasurementNoise noise;
+  noise.pixel_sigma_px = ReadNumber(object.Required("pixel_sigma_px"), NumberRange::Positive()).value_or(1.0);
+  if (object.Has("intrinsics_relative_sigma")) {
+    noise.intrinsics_relative_sigma = ReadNumber(object.Optional("intrinsics_relative_sigma"), NumberRange::NonNegative())
+                                          .value_or(kDefaultMeasurementNoise.intrinsics_relative_sigma);
+  }
+  return checkpoint.Checked(noise);
+}
+
 std::optional<PlanRequest> ReadPlanRequest(const Field& body) {
   const ViolationCheckpoint checkpoint(body);
-  const ObjectReader object(body, {"camera", "correspondences", "target_model", "scale", "constraints", "planner"});
+  const ObjectReader object(body, {"camera", "correspondences", "target_model", "scale", "pose_prior",
+                                   "measurement_noise", "constraints", "planner"});
   if (!object.present()) return std::nullopt;
   PlanRequest request;
   EstimationProblem& problem = request.problem;
@@ -48,6 +75,8 @@ std::optional<PlanRequest> ReadPlanRequest(const Field& body) {
   }
   problem.target_model_desired_m = ReadArrayOf(object.Optional("target_model"), ReadVector3);
   problem.camera_distance_m = ReadScale(object.Optional("scale"));
+  problem.pose_prior = ReadPosePrior(object.Optional("pose_prior"));
+  problem.measurement_noise = ReadMeasurementNoise(object.Optional("measurement_noise"));
   request.constraints = ReadPlanConstraints(object.Optional("constraints"));
   request.planner = ReadPlanner(object.Optional("planner"));
   return checkpoint.Checked(std::move(request));
@@ -99,6 +128,16 @@ nlohmann::json EncodePlanRequest(const PlanRequest& request) {
     body["target_model"] = std::move(points);
   }
   if (problem.camera_distance_m) body["scale"] = internal::WriteScale(*problem.camera_distance_m);
+  if (problem.pose_prior) {
+    body["pose_prior"] = {{"R_initial_desired", internal::WriteMatrixRows(problem.pose_prior->R_initial_desired)},
+                          {"t_initial_desired", internal::WriteVector(problem.pose_prior->t_initial_desired_m)},
+                          {"rotation_sigma_deg", problem.pose_prior->rotation_sigma_deg},
+                          {"translation_sigma_m", problem.pose_prior->translation_sigma_m}};
+  }
+  if (problem.measurement_noise) {
+    body["measurement_noise"] = {{"pixel_sigma_px", problem.measurement_noise->pixel_sigma_px},
+                                 {"intrinsics_relative_sigma", problem.measurement_noise->intrinsics_relative_sigma}};
+  }
   if (request.constraints) body["constraints"] = internal::WritePlanConstraints(*request.constraints);
   if (request.planner) body["planner"] = internal::WritePlanner(*request.planner);
   return body;

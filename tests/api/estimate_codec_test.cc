@@ -41,8 +41,9 @@ RelativePoseEstimate SampleEstimate() {
 TEST(EstimateCodecTest, WritesExactlyTheDocumentedKeys) {
   const json body = EncodeEstimate(SampleEstimate());
   EXPECT_EQ(Keys(body), (std::set<std::string>{"method", "R_initial_desired", "t_initial_desired", "scale", "has_depth",
-                                               "points_initial", "inliers", "num_inliers", "reprojection_rms_px",
-                                               "linear_reprojection_rms_px", "refinement_iterations", "ambiguous"}));
+                                               "points_initial", "inliers", "num_inliers", "rejected", "reprojection_rms_px",
+                                               "linear_reprojection_rms_px", "refinement_iterations", "ambiguous",
+                                               "hypotheses"}));
   EXPECT_EQ(Keys(body["reprojection_rms_px"]), (std::set<std::string>{"initial", "desired"}));
   EXPECT_EQ(Keys(body["linear_reprojection_rms_px"]), (std::set<std::string>{"initial", "desired"}));
 }
@@ -80,6 +81,36 @@ TEST(EstimateCodecTest, WritesTheAlternativeWhenPresent) {
   EXPECT_EQ(Keys(body["alternative"]), (std::set<std::string>{"R_initial_desired", "t_initial_desired"}));
   EXPECT_EQ(body["alternative"]["t_initial_desired"], json::array({0.0, 0.0, -1.0}));
   EXPECT_EQ(body["alternative"]["R_initial_desired"][2], json::array({0.0, 0.0, 1.0}));
+}
+
+TEST(EstimateCodecTest, WritesRejectedUncertaintyAndPriorUse) {
+  RelativePoseEstimate estimate = SampleEstimate();
+  estimate.rejected = {1};
+  estimate.hypotheses.push_back({Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.0, 0.0, 1.0), 12.5, 0.5, 0.25});
+  PoseUncertainty uncertainty;
+  uncertainty.pixel_sigma_px = 0.5;
+  uncertainty.intrinsics_relative_sigma = 0.03;
+  uncertainty.rotation_deg = 0.75;
+  uncertainty.translation_direction_deg = 2.5;
+  uncertainty.rotation_with_calibration_deg = 1.5;
+  estimate.uncertainty = uncertainty;
+  PriorUse use;
+  use.in_refinement = true;
+  use.resolved_ambiguity = true;
+  use.rotation_deviation_deg = 3.0;
+  estimate.prior = use;
+  const json body = json::parse(EncodeEstimate(estimate).dump());
+  EXPECT_EQ(body["rejected"], json::array({1}));
+  ASSERT_EQ(body["hypotheses"].size(), 1u);
+  EXPECT_EQ(body["hypotheses"][0]["cost"].get<double>(), 12.5);
+  EXPECT_EQ(body["hypotheses"][0]["rms_px"].get<double>(), 0.25);
+  EXPECT_EQ(body["uncertainty"]["rotation_deg"].get<double>(), 0.75);
+  EXPECT_EQ(body["uncertainty"]["translation_direction_deg"].get<double>(), 2.5);
+  EXPECT_EQ(body["uncertainty"]["with_calibration"]["rotation_deg"].get<double>(), 1.5);
+  EXPECT_TRUE(body["uncertainty"]["with_calibration"]["translation_direction_deg"].is_null());
+  EXPECT_EQ(body["pose_prior"]["resolved_ambiguity"], true);
+  EXPECT_EQ(body["pose_prior"]["rotation_deviation_deg"].get<double>(), 3.0);
+  EXPECT_TRUE(body["pose_prior"]["translation_direction_deviation_deg"].is_null());
 }
 
 }  // namespace
