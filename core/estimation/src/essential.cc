@@ -107,7 +107,8 @@ std::vector<Eigen::Matrix3d> EightPointEssential(const std::vector<BearingPair>&
   return candidates;
 }
 
-std::vector<Eigen::Matrix3d> FivePointEssentialOpenCv(const std::vector<BearingPair>& pairs, double threshold_px) {
+std::vector<Eigen::Matrix3d> FivePointEssentialOpenCv(const std::vector<BearingPair>& pairs, double threshold_px,
+                                                      int max_iterations) {
   constexpr double kMinZ = 1e-3;
   std::vector<cv::Point2d> initial, desired;
   double pixels_per_radian = 0.0;
@@ -122,7 +123,7 @@ std::vector<Eigen::Matrix3d> FivePointEssentialOpenCv(const std::vector<BearingP
   // OpenCV's E maps its first points to its second: p2^T E p1 = 0. With the
   // desired points first, E is ours: f_initial^T E f_desired = 0.
   const cv::Mat E = cv::findEssentialMat(desired, initial, cv::Mat::eye(3, 3, CV_64F), cv::RANSAC, 0.999,
-                                         threshold_px / pixels_per_radian);
+                                         threshold_px / pixels_per_radian, max_iterations);
   std::vector<Eigen::Matrix3d> candidates;
   for (int block = 0; block + 3 <= E.rows; block += 3) {
     Eigen::Matrix3d candidate;

@@ -25,8 +25,10 @@ std::vector<Eigen::Matrix3d> EightPointEssential(const std::vector<BearingPair>&
 // points of the pairs whose rays have z > 0. The five-point solver is far
 // less sensitive to noise than the eight-point one on weak geometry (few
 // points, a narrow target); its hypotheses join ours and the scores decide.
-// The threshold is converted to the virtual plane at the mean px/rad scale.
-std::vector<Eigen::Matrix3d> FivePointEssentialOpenCv(const std::vector<BearingPair>& pairs, double threshold_px);
+// The threshold is converted to the virtual plane at the mean px/rad scale;
+// at most max_iterations samples are drawn.
+std::vector<Eigen::Matrix3d> FivePointEssentialOpenCv(const std::vector<BearingPair>& pairs, double threshold_px,
+                                                      int max_iterations);
 
 // First-order geometric (Sampson) distance of one correspondence to E, in
 // pixels: the epipolar residual divided by its gradient with respect to

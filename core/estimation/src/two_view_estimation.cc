@@ -59,7 +59,10 @@ constexpr double kPriorConsistencyTail = 2.7e-3;
 // calibration error bends what the pixels show of a plane, which points on
 // an exact plane cannot follow, so the pose absorbs it (the rotation error
 // of a printed target at 3 % focal error was several times the noise's);
-// below six the free structure has no residual degree of freedom.
+// below six the free structure has no residual degree of freedom. With the
+// calibration declared exact there is nothing to absorb, and free points on
+// a plane (a critical surface) only let the pose drift along its family:
+// no polish then.
 constexpr int kMinPointsToPolish = 5;
 // The noise is estimated from a fit with at least this many residual
 // degrees of freedom, and never below kMinEstimatedSigmaPx (noise-free
@@ -339,7 +342,7 @@ bool SameMinimum(const Context& context, const Candidate& a, const Candidate& b)
 struct Hypotheses {
   std::vector<const Candidate*> reported;  // the chosen first
   bool ambiguous = false;
-  bool resolved_by_prior = false;
+  bool resolved_by_prior = false;  // the pixels alone were ambiguous, with the prior not
 };
 
 // Distinct minima, best total cost first: every one the data alone do not
@@ -354,7 +357,7 @@ Hypotheses CompareHypotheses(const std::vector<const Candidate*>& minima, const 
   for (const Candidate* candidate : by_total) best_data = std::min(best_data, candidate->data_cost);
   const double best_total = by_total.front()->Cost();
   Hypotheses hypotheses;
-  int data_ambiguous = 0, total_ambiguous = 0;
+  int total_ambiguous = 0;
   for (const Candidate* candidate : by_total) {
     const bool by_data = candidate->data_cost - best_data < threshold;
     const bool by_total_cost = candidate->Cost() - best_total < threshold;
@@ -363,12 +366,10 @@ Hypotheses CompareHypotheses(const std::vector<const Candidate*>& minima, const 
       return SameMinimum(context, *other, *candidate);
     });
     if (seen) continue;
-    data_ambiguous += by_data ? 1 : 0;
     total_ambiguous += by_total_cost ? 1 : 0;
     hypotheses.reported.push_back(candidate);
   }
   hypotheses.ambiguous = total_ambiguous > 1;
-  hypotheses.resolved_by_prior = context.prior && data_ambiguous > 1 && !hypotheses.ambiguous;
   return hypotheses;
 }
 
@@ -605,6 +606,10 @@ Result<RelativePoseEstimate> EstimateFromTwoViews(const UnifiedCamera& camera, c
     if (ModelOf(candidate.start.model) == *model) minima.push_back(&candidate);
   }
   // Pass 2: the prior joins the refinement of the chosen model's minima.
+  // Refined with it, the minima of the pixels alone often meet in the
+  // prior's basin, so whether the pixels alone were ambiguous is judged
+  // before.
+  const bool pixels_ambiguous = CompareHypotheses(minima, context).ambiguous;
   std::vector<Candidate> with_prior;
   context.prior = RefinementPrior(problem, context.selection);
   if (context.prior) {
@@ -612,10 +617,12 @@ Result<RelativePoseEstimate> EstimateFromTwoViews(const UnifiedCamera& camera, c
     if (!with_prior.empty()) minima = PointersTo(with_prior);
   }
   Hypotheses hypotheses = CompareHypotheses(minima, context);
+  hypotheses.resolved_by_prior = context.prior && pixels_ambiguous && !hypotheses.ambiguous;
   // A plane's hypotheses polished with free points (kMinPointsToPolish); the
   // plane decided which hypotheses there are.
   std::vector<Candidate> polished;
-  if (*model == TwoViewModel::kPlane && n >= kMinPointsToPolish && options.refine) {
+  if (*model == TwoViewModel::kPlane && n >= kMinPointsToPolish && options.refine &&
+      context.declared.intrinsics_relative_sigma > 0.0) {
     polished.reserve(hypotheses.reported.size());
     for (const Candidate* hypothesis : hypotheses.reported) {
       std::vector<Candidate> again = RefineAgain(context, {hypothesis}, TranslationModel::kUnitNorm);

@@ -113,7 +113,16 @@ std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, cons
       std::sqrt(eight_point->msac / n) < threshold / kLinearThresholdFactor) {
     return eight_point;
   }
-  std::vector<Eigen::Matrix3d> others = FivePointEssentialOpenCv(pairs, threshold);
+  // Five-point RANSAC at the loose threshold and at the refined test's
+  // radius: on eight or nine points every sample's model passes the loose
+  // one and RANSAC keeps the first drawn, a wrong minimum as often as not;
+  // the tight one ranks them. Draws capped as for our own RANSAC.
+  const int five_point_draws =
+      std::min(options.ransac_max_iterations, RansacIterationsNeeded(kMinInlierShare, 5, options.ransac_confidence));
+  std::vector<Eigen::Matrix3d> others = FivePointEssentialOpenCv(pairs, threshold, five_point_draws);
+  for (const Eigen::Matrix3d& E : FivePointEssentialOpenCv(pairs, threshold / kLinearThresholdFactor, five_point_draws)) {
+    others.push_back(E);
+  }
   // RANSAC at the refined test's radius as well: the loose threshold that
   // keeps weak geometry's true inliers also keeps an outlier a dozen pixels
   // off its epipolar line, and the least-squares refits of LO-RANSAC then
@@ -266,8 +275,12 @@ void AddPlaneStarts(const ModelFit& fit, const std::vector<BearingPair>& pairs, 
       if (with_general) starts->push_back(GeneralStart(planar.pose, fit.method, pairs, std::move(votes.kept)));
       continue;
     }
+    // The general structure is judged on every correspondence in front:
+    // the plane's linear test rejects the points off the plane, which are
+    // what the general structure explains.
     RefinementStart general = start;
     general.model = TranslationModel::kUnitNorm;
+    general.inliers = CountInFront(planar.pose, pairs, std::vector<bool>(pairs.size(), true)).kept;
     starts->push_back(std::move(start));
     if (with_general) starts->push_back(std::move(general));
   }
