@@ -235,6 +235,7 @@ paths:
                     code: infeasible
                     plan_status: infeasible
                     method: maxmin
+                    features: {given: 9, kept: 9, rejected: []}
                     margins:
                       depth_m: {index: 7, lower_bound: 0.4900906007986136, required: 0.0, slack: 0.77495166721472, value: 0.4900910908897045, w: 1.0}
                       image_px: {index: 0, lower_bound: 160.0500450987926, required: 200.0, side: left, slack: -0.1664581454216975, value: 160.05008504870756, w: 1.0}
@@ -469,6 +470,7 @@ components:
           certified: true
           method: bernstein_interval_proof
         certified: true
+        features: {given: 9, kept: 9, rejected: []}
         constraints:
           image_margin_px: 5.0
           obstacles:
@@ -482,7 +484,23 @@ components:
           - [0.4964663948768654, -0.0221683346885102, 0.8677728295441779]
           ambiguous: false
           has_depth: true
+          hypotheses:
+          - R_initial_desired:
+            - [0.8668384549212229, 0.06558818478177615, -0.494256292915751]
+            - [-0.045958805769489464, 0.9976004986737776, 0.051778694634690675]
+            - [0.4964663948768654, -0.0221683346885102, 0.8677728295441779]
+            t_initial_desired: [0.4246590487158298, -0.05546750825114146, 0.16699714929356121]
+            cost: 4.000000000025473
+            prior_cost: 0.0
+            rms_px: 0.4803994460219543
           inliers: [true, true, true, true, true, true, true, true, true]
+          rejected: []
+          uncertainty:
+            pixel_sigma_px: 1.0
+            intrinsics_relative_sigma: 0.03
+            rotation_deg: 17.184171090259778
+            translation_direction_deg: 7.835801317771998
+            with_calibration: {rotation_deg: 17.240968847865318, translation_direction_deg: 7.932717681986802}
           linear_reprojection_rms_px: {desired: 0.5556265167915695, initial: 0.543397338480632}
           method: essential
           num_inliers: 9
@@ -833,8 +851,51 @@ components:
           type: array
           items: {$ref: '#/components/schemas/Vector3'}
         scale: {$ref: '#/components/schemas/Scale'}
+        pose_prior: {$ref: '#/components/schemas/PosePrior'}
+        measurement_noise: {$ref: '#/components/schemas/MeasurementNoise'}
         constraints: {$ref: '#/components/schemas/Constraints'}
         planner: {$ref: '#/components/schemas/Planner'}
+
+    PosePrior:
+      description: |
+        What the requester knows of the relative pose, e.g. an eye-in-hand
+        robot's kinematics when it recorded the desired view (same frames as
+        the estimate: p_initial = R p_desired + t). A Gaussian prior: the
+        rotation vector of R_prior^T R with sigma `rotation_sigma_deg` per
+        component, each component of t with sigma `translation_sigma_m`.
+        Without a known scale only the direction of t is compared, at the
+        angular sigma translation_sigma_m / |t| (ignored beyond 1 rad). It
+        chooses among hypotheses the pixels cannot separate (the two-fold
+        ambiguity of a plane) and is a weak term in the joint refinement; it
+        never sets the scale. The estimate's `pose_prior` says how it was
+        used. Beyond the schema: R orthonormal to 1e-6 with determinant +1
+        (400 invalid_pose_prior, `field` /pose_prior/R_initial_desired).
+      type: object
+      additionalProperties: false
+      required: [R_initial_desired, t_initial_desired, rotation_sigma_deg, translation_sigma_m]
+      properties:
+        R_initial_desired: {$ref: '#/components/schemas/Matrix3'}
+        t_initial_desired: {$ref: '#/components/schemas/Vector3', description: 'Metres.'}
+        rotation_sigma_deg: {type: number, exclusiveMinimum: 0}
+        translation_sigma_m: {type: number, exclusiveMinimum: 0}
+
+    MeasurementNoise:
+      description: |
+        The errors of the measurements. The inlier test (chi-square, 4 dof,
+        tail 1e-4) uses a covariance of the pixel noise plus the part of the
+        calibration error the refinement cannot absorb, so it scales with
+        both; the reported uncertainty is at this noise. Absent: 1 px and 3 %.
+      type: object
+      additionalProperties: false
+      required: [pixel_sigma_px]
+      properties:
+        pixel_sigma_px: {type: number, exclusiveMinimum: 0, description: 'Standard deviation of each pixel coordinate, both views.'}
+        intrinsics_relative_sigma:
+          type: number
+          minimum: 0
+          exclusiveMaximum: 0.5
+          default: 0.03
+          description: 'Standard deviation of the relative calibration error: fx, fy, xi relative to themselves, cx, cy relative to fx, fy.'
 
     # -------------------------------------------------------------------- plan
     PlannedConstraints:
@@ -871,10 +932,14 @@ components:
       type: object
       additionalProperties: false
       required: [method, R_initial_desired, t_initial_desired, scale, has_depth, points_initial, inliers, num_inliers,
-                 reprojection_rms_px, linear_reprojection_rms_px, refinement_iterations, ambiguous]
+                 rejected, reprojection_rms_px, linear_reprojection_rms_px, refinement_iterations, ambiguous, hypotheses]
       properties:
         method:
-          description: The model chosen (by GRIC for two views; `pnp` with a target model).
+          description: |
+            The model chosen: for two views the simplest of pure rotation,
+            plane, general structure that the richer ones do not reject by a
+            likelihood-ratio test (1 % level) after refinement from every
+            hypothesis; `pnp` with a target model.
           enum: [essential, homography, pure_rotation, pnp]
         R_initial_desired: {$ref: '#/components/schemas/Matrix3', description: 'Rotation of the desired camera in the initial camera frame (rows).'}
         t_initial_desired: {$ref: '#/components/schemas/Vector3', description: 'Desired camera centre in the initial camera frame: unit norm when scale is unit, metres when metric, zero for a pure rotation.'}
@@ -889,18 +954,93 @@ components:
           type: array
           items: {type: boolean}
         num_inliers: {type: integer, minimum: 0}
+        rejected:
+          description: The correspondences rejected as outliers (indices; the false entries of `inliers`). The plan does not keep them.
+          type: array
+          items: {type: integer, minimum: 0}
         reprojection_rms_px: {$ref: '#/components/schemas/PerView', description: 'Reprojection RMS over the inliers after refinement, pixels.'}
         linear_reprojection_rms_px: {$ref: '#/components/schemas/PerView', description: 'Reprojection RMS before refinement, pixels.'}
         refinement_iterations: {type: integer, minimum: 0}
-        ambiguous: {type: boolean, description: 'Homography only: the two-fold planar ambiguity was resolved by preferring the plane seen more frontally.'}
+        ambiguous:
+          description: |
+            True when another pose fits the pixels (and the prior, when given)
+            about as well as the chosen one (likelihood ratio below 100) —
+            typically the two-fold ambiguity of a plane. A plan for an
+            ambiguous estimate is never certified (status `ambiguous`).
+          type: boolean
         alternative:
-          description: The homography's other decomposition.
+          description: When ambiguous, the next hypothesis (hypotheses[1]).
           type: object
           additionalProperties: false
           required: [R_initial_desired, t_initial_desired]
           properties:
             R_initial_desired: {$ref: '#/components/schemas/Matrix3'}
             t_initial_desired: {$ref: '#/components/schemas/Vector3'}
+        hypotheses:
+          description: The chosen pose first, then every other the data do not reject (when ambiguous) or the prior rejected.
+          type: array
+          items: {$ref: '#/components/schemas/PoseHypothesis'}
+        uncertainty: {$ref: '#/components/schemas/PoseUncertainty'}
+        pose_prior: {$ref: '#/components/schemas/PriorUse'}
+
+    PoseHypothesis:
+      type: object
+      additionalProperties: false
+      required: [R_initial_desired, t_initial_desired, cost, prior_cost, rms_px]
+      properties:
+        R_initial_desired: {$ref: '#/components/schemas/Matrix3'}
+        t_initial_desired: {$ref: '#/components/schemas/Vector3'}
+        cost: {type: number, description: '-2 log likelihood up to a constant (residuals normalized by their covariance), prior included.'}
+        prior_cost: {type: number, minimum: 0, description: 'The prior''s share of cost (0 without a prior).'}
+        rms_px: {type: number, minimum: 0, description: 'Reprojection RMS over its inliers, both views.'}
+
+    PoseUncertainty:
+      description: |
+        1-sigma uncertainty of the chosen pose (RMS error angle, degrees) from
+        the refinement's information matrix with the points marginalized, at
+        `pixel_sigma_px`; `with_calibration` adds the declared calibration
+        uncertainty to first order. Absent when the information is singular.
+      type: object
+      additionalProperties: false
+      required: [pixel_sigma_px, intrinsics_relative_sigma, rotation_deg, translation_direction_deg]
+      properties:
+        pixel_sigma_px: {type: number, exclusiveMinimum: 0}
+        intrinsics_relative_sigma: {type: number, minimum: 0}
+        rotation_deg: {type: number, minimum: 0}
+        translation_direction_deg: {type: [number, 'null'], minimum: 0, description: 'Null for a pure rotation.'}
+        with_calibration:
+          type: object
+          additionalProperties: false
+          required: [rotation_deg, translation_direction_deg]
+          properties:
+            rotation_deg: {type: number, minimum: 0}
+            translation_direction_deg: {type: [number, 'null'], minimum: 0}
+
+    PriorUse:
+      description: How the request's pose_prior was used (present only when one was given).
+      type: object
+      additionalProperties: false
+      required: [in_refinement, direction_used, resolved_ambiguity, consistent, rotation_deviation_deg,
+                 translation_direction_deviation_deg]
+      properties:
+        in_refinement: {type: boolean, description: 'A weak prior term in the joint refinement.'}
+        direction_used: {type: boolean, description: 'The prior''s translation direction took part.'}
+        resolved_ambiguity: {type: boolean, description: 'It chose among hypotheses the pixels could not separate.'}
+        consistent: {type: boolean, description: 'The chosen pose lies within the prior''s 3 sigma; false: the pixels overruled the prior.'}
+        rotation_deviation_deg: {type: number, minimum: 0}
+        translation_direction_deviation_deg: {type: [number, 'null'], minimum: 0}
+
+    FeatureCounts:
+      description: The correspondences given, those the plan keeps, and those rejected as outliers (not planned).
+      type: object
+      additionalProperties: false
+      required: [given, kept, rejected]
+      properties:
+        given: {type: integer, minimum: 0}
+        kept: {type: integer, minimum: 0}
+        rejected:
+          type: array
+          items: {type: integer, minimum: 0}
 
     PolynomialPath:
       description: |
@@ -1148,15 +1288,16 @@ components:
         returned as a plan: it is a 422 problem.
       type: object
       additionalProperties: false
-      required: [id, status, certified, method, metric, camera, constraints, estimate, trajectory, image_trajectories,
-                 virtual_trajectories, margins, certificate, solver, timings_ms]
+      required: [id, status, certified, features, method, metric, camera, constraints, estimate, trajectory,
+                 image_trajectories, virtual_trajectories, margins, certificate, solver, timings_ms]
       properties:
         id:
           description: The plan's id in the store (URL-safe).
           type: string
           pattern: '^[A-Za-z0-9_-]{1,64}$'
-        status: {const: certified, description: 'The plan status; the others (infeasible, time_limit, solver_failed) are 422 problems.'}
+        status: {const: certified, description: 'The plan status; the others (infeasible, time_limit, solver_failed, ambiguous) are 422 problems.'}
         certified: {const: true}
+        features: {$ref: '#/components/schemas/FeatureCounts', description: 'When kept < given the plan covers only the kept features (`vsplan plan` exits 8).'}
         method: {enum: [maxmin, sos, pbvs], description: 'The planner used.'}
         metric: {type: boolean, description: 'Whether lengths are metres.'}
         camera: {$ref: '#/components/schemas/Camera', description: 'The intrinsics planned with (request format).'}
@@ -1216,13 +1357,14 @@ components:
         `duplicate_correspondence`, `target_model_size_mismatch`,
         `invalid_target_model`, `invalid_scale`, `invalid_constraint` (e.g. an
         image margin that leaves no image), `invalid_planner_options` (e.g.
-        a degree outside 1..4). Query parameters (400):
+        a degree outside 1..4), `invalid_pose_prior` (R not a rotation),
+        `invalid_measurement_noise`. Query parameters (400):
         `invalid_parameter`. Not planned (422): `no_solution_in_front`,
         `too_few_inliers`, `degenerate_geometry`, `too_few_correspondences`
         (4–7 points that fit neither a plane nor a rotation),
         `scale_required`, `method_unsupported`, and, for a plan computed but
-        not certified, its status `infeasible`, `time_limit` or
-        `solver_failed`. Routes: `not_found` (404), `plan_not_found` (404),
+        not certified, its status `infeasible`, `time_limit`,
+        `solver_failed` or `ambiguous` (the estimate admits several poses). Routes: `not_found` (404), `plan_not_found` (404),
         `method_not_allowed` (405). Transport: `bad_request` (400, not
         HTTP/1.1), `payload_too_large` (413), `uri_too_long` (414), `unsupported_media_type` (415).
         Server: `solver_crashed` (500, a planning worker died),
@@ -1231,9 +1373,9 @@ components:
       enum: [invalid_json, unknown_field, missing_field, wrong_type, out_of_range, non_finite, invalid_value,
              invalid_camera, too_few_correspondences, non_finite_pixel, pixel_out_of_image, pixel_not_back_projectable,
              duplicate_correspondence, target_model_size_mismatch, invalid_target_model, invalid_scale,
-             invalid_constraint, invalid_planner_options, invalid_parameter,
+             invalid_constraint, invalid_planner_options, invalid_pose_prior, invalid_measurement_noise, invalid_parameter,
              no_solution_in_front, too_few_inliers, degenerate_geometry, scale_required, method_unsupported,
-             infeasible, time_limit, solver_failed,
+             infeasible, time_limit, solver_failed, ambiguous,
              bad_request, uri_too_long, not_found, plan_not_found, method_not_allowed, payload_too_large, unsupported_media_type,
              solver_crashed, internal_error, deadline_exceeded, not_ready]
 
@@ -1242,7 +1384,7 @@ components:
       enum: [invalid_json, unknown_field, missing_field, wrong_type, out_of_range, non_finite, invalid_value,
              invalid_camera, too_few_correspondences, non_finite_pixel, pixel_out_of_image, pixel_not_back_projectable,
              duplicate_correspondence, target_model_size_mismatch, invalid_target_model, invalid_scale,
-             invalid_constraint, invalid_planner_options]
+             invalid_constraint, invalid_planner_options, invalid_pose_prior, invalid_measurement_noise]
 
     ProblemType:
       description: 'https://vsplan.dev/problems/ followed by the code.'
@@ -1299,7 +1441,9 @@ components:
     UnplannableProblem:
       description: |
         The request is valid but no certified plan can be given. For
-        `infeasible`, `time_limit` and `solver_failed` a plan was computed:
+        `infeasible`, `time_limit`, `solver_failed` and `ambiguous` a plan was
+        computed (`ambiguous`: for the best of several poses the pixels allow,
+        listed in `hypotheses`; resolve it with a pose_prior or a target_model):
         `plan_status` repeats the code (`status` stays the HTTP status, as
         RFC 9457 wants), `method` is the planner that computed it, `margins`
         is the plan's margins
@@ -1316,17 +1460,22 @@ components:
         detail: {$ref: '#/components/schemas/ProblemDetail'}
         code:
           enum: [no_solution_in_front, too_few_inliers, degenerate_geometry, too_few_correspondences, scale_required,
-                 method_unsupported, infeasible, time_limit, solver_failed]
+                 method_unsupported, infeasible, time_limit, solver_failed, ambiguous]
         field: {$ref: '#/components/schemas/JsonPointer'}
-        plan_status: {enum: [infeasible, time_limit, solver_failed], description: 'The computed plan''s status (equals code).'}
+        plan_status: {enum: [infeasible, time_limit, solver_failed, ambiguous], description: 'The computed plan''s status (equals code).'}
+        features: {$ref: '#/components/schemas/FeatureCounts'}
+        hypotheses:
+          description: '`ambiguous` only: every pose hypothesis, the planned one first.'
+          type: array
+          items: {$ref: '#/components/schemas/PoseHypothesis'}
         method: {enum: [maxmin, sos, pbvs], description: 'The planner that computed the plan.'}
         margins: {$ref: '#/components/schemas/Margins'}
         binding: {$ref: '#/components/schemas/BindingOrNull'}
       if:
-        properties: {code: {enum: [infeasible, time_limit, solver_failed]}}
+        properties: {code: {enum: [infeasible, time_limit, solver_failed, ambiguous]}}
         required: [code]
       then:
-        required: [plan_status, method, margins, binding]
+        required: [plan_status, method, margins, binding, features]
       else:
         not:
           anyOf:
@@ -1334,6 +1483,7 @@ components:
             - required: [method]
             - required: [margins]
             - required: [binding]
+            - required: [features]
 
     PlanNotFoundProblem:
       type: object

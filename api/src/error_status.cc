@@ -41,13 +41,19 @@ CliExit CliExitOf(const Error& error) {
 }
 
 bool IsNotCertifiedCode(std::string_view code) {
-  return code == "infeasible" || code == "time_limit" || code == "solver_failed";
+  return code == "infeasible" || code == "time_limit" || code == "solver_failed" || code == "ambiguous";
+}
+
+CliExit CliExitOfPlan(std::string_view plan_status, int features_kept, int features_given) {
+  if (plan_status == "ambiguous") return CliExit::kAmbiguous;
+  if (plan_status != "certified") return CliExit::kNotCertified;
+  return features_kept < features_given ? CliExit::kFeaturesDropped : CliExit::kOk;
 }
 
 CliExit CliExitOfHttpAnswer(int status, std::string_view code, std::string_view field) {
   if (status >= 200 && status < 300) return CliExit::kOk;
   if (status >= 500 || status < 400) return CliExit::kServerFailed;
-  if (status == 422 && IsNotCertifiedCode(code)) return CliExit::kNotCertified;
+  if (status == 422 && IsNotCertifiedCode(code)) return CliExitOfPlan(code, 0, 0);
   if (const std::optional<ErrorCode> core = ErrorCodeFromName(code))
     return CliExitOf(Error{*core, "", std::string(field)});
   return CliExit::kInvalidInput;  // the decoder's and the transport's codes: all 4xx about the request

@@ -150,10 +150,17 @@ Json WriteCertificate(const Plan& plan, const PlanningScene& scene) {
 
 }  // namespace
 
+nlohmann::json EncodeFeatureCounts(const PlanningRun& run) {
+  return {{"given", run.estimate.inliers.size()},
+          {"kept", run.scene.correspondence_index.size()},
+          {"rejected", run.estimate.rejected}};
+}
+
 nlohmann::json EncodePlan(const PlanningRun& run, int sample_count) {
   const Plan& plan = run.plan;
   Json body = {{"status", PlanStatusName(plan.status)},
                {"certified", plan.status == PlanStatus::kCertified},
+               {"features", EncodeFeatureCounts(run)},
                {"method", PlannerMethodName(plan.method)},
                {"metric", run.scene.metric},
                {"camera", internal::WriteCamera(run.scene.camera.intrinsics())},

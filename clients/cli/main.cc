@@ -53,8 +53,11 @@ constexpr std::string_view kUsage =
     "                          \"-\" reads standard input / writes standard output\n"
     "  --help, -h              print this help\n"
     "\n"
-    "exit codes: 0 ok (plan certified), 1 I/O error, 2 usage error, 3 invalid input,\n"
-    "            4 estimation failed, 5 planned but not certified, 6 server unreachable or failed\n";
+    "exit codes: 0 ok (plan certified, every feature kept), 1 I/O error, 2 usage error,\n"
+    "            3 invalid input, 4 estimation failed, 5 planned but not certified,\n"
+    "            6 server unreachable or failed, 7 ambiguous estimate (not certified: give a\n"
+    "            pose_prior or a target_model), 8 certified but some correspondences were\n"
+    "            rejected as outliers and are not planned\n";
 
 void PrintJson(std::ostream& out, const nlohmann::json& value) {
   // Invalid UTF-8 (only possible inside echoed error text) is replaced, not thrown.
@@ -103,6 +106,14 @@ int RunEstimate(const std::string& request_path) {
   const vsplan::Result<vsplan::RelativePoseEstimate> estimate = vsplan::EstimateRelativePose(request.value().problem);
   if (!estimate.ok()) return Fail(CliExit::kEstimationFailed, vsplan::api::EncodeCoreError(estimate.error()));
   PrintJson(std::cout, vsplan::api::EncodeEstimate(estimate.value()));
+  if (!estimate.value().rejected.empty()) {
+    std::cerr << "warning: " << estimate.value().rejected.size() << " correspondences rejected as outliers (indices "
+              << nlohmann::json(estimate.value().rejected).dump() << ")\n";
+  }
+  if (estimate.value().ambiguous) {
+    std::cerr << "warning: ambiguous: " << estimate.value().hypotheses.size()
+              << " poses fit the pixels about equally well (see hypotheses)\n";
+  }
   return kOk;
 }
 
@@ -168,6 +179,27 @@ int WriteOutput(const std::optional<std::string>& out_path, const nlohmann::json
   return kOk;
 }
 
+// The exit code of a plan body (local or the server's), after telling on
+// standard error what a user must not miss: rejected correspondences (the
+// plan does not keep them) and an ambiguous estimate.
+int ExitOfPlan(const nlohmann::json& plan) {
+  const nlohmann::json features = plan.value("features", nlohmann::json::object());
+  const nlohmann::json rejected = features.value("rejected", nlohmann::json::array());
+  const int given = features.value("given", 0), kept = features.value("kept", given);
+  if (!rejected.empty()) {
+    std::cerr << "warning: " << rejected.size() << " of " << given
+              << " correspondences rejected as outliers and not planned (indices " << rejected.dump()
+              << "); the plan keeps " << kept << "\n";
+  }
+  const std::string status = plan.value("status", "");
+  if (status == "ambiguous") {
+    std::cerr << "warning: the estimate is ambiguous (" << plan["estimate"].value("hypotheses", nlohmann::json::array()).size()
+              << " poses fit the pixels about equally well; see estimate.hypotheses): not certified; give a "
+                 "pose_prior or a target_model to resolve it\n";
+  }
+  return static_cast<int>(vsplan::api::CliExitOfPlan(status, kept, given));
+}
+
 // The server's problem codes that mean the plan was computed but not certified.
 int RunRemotePlan(const PlanArguments& arguments, const std::string& request_text) {
   std::string error;
@@ -176,7 +208,10 @@ int RunRemotePlan(const PlanArguments& arguments, const std::string& request_tex
   if (!answer) return Fail(CliExit::kServerFailed, {{"code", "server_unreachable"}, {"message", error}});
   const nlohmann::json body = nlohmann::json::parse(answer->body, nullptr, false);
   if (!body.is_object()) return Fail(CliExit::kServerFailed, {{"code", "server_error"}});
-  if (answer->status == 201) return WriteOutput(arguments.out_path, body);
+  if (answer->status == 201) {
+    const int written = WriteOutput(arguments.out_path, body);
+    return written != kOk ? written : ExitOfPlan(body);
+  }
   const auto text = [&body](const char* key) {
     return body.contains(key) && body[key].is_string() ? body[key].get<std::string>() : "";
   };
@@ -193,9 +228,9 @@ int RunPlan(const PlanArguments& arguments) {
       vsplan::EstimateAndPlan(request.value().problem, vsplan::api::ToPlanConstraints(request.value().constraints),
                               vsplan::api::ToPlannerOptions(request.value().planner));
   if (!run.ok()) return Fail(vsplan::api::CliExitOf(run.error()), vsplan::api::EncodeCoreError(run.error()));
-  const int written = WriteOutput(arguments.out_path, vsplan::api::EncodePlan(run.value(), arguments.samples));
-  if (written != kOk) return written;
-  return run.value().plan.status == vsplan::PlanStatus::kCertified ? kOk : static_cast<int>(CliExit::kNotCertified);
+  const nlohmann::json plan = vsplan::api::EncodePlan(run.value(), arguments.samples);
+  const int written = WriteOutput(arguments.out_path, plan);
+  return written != kOk ? written : ExitOfPlan(plan);
 }
 
 }  // namespace

@@ -206,6 +206,8 @@ void HttpService::AnswerWorker(const std::string& answer, httplib::Response& res
     json extra = {{"plan_status", status}, {"method", header.value("method", "")}};
     if (header.contains("margins")) extra["margins"] = header["margins"];
     extra["binding"] = header.value("binding", json(nullptr));
+    if (header.contains("features")) extra["features"] = header["features"];
+    if (header.contains("hypotheses")) extra["hypotheses"] = header["hypotheses"];
     Fail(response, {422, status, "a plan was computed but not certified: " + status, "", std::move(extra)});
     return;
   }

@@ -60,8 +60,10 @@ std::string AnswerPlanRequest(const std::string& request_frame) {
                  {"certified", plan.status == PlanStatus::kCertified},
                  {"method", PlannerMethodName(plan.method)},
                  {"planning_ms", plan.planning_ms},
-                 {"binding", encoded["certificate"]["binding"]}};
+                 {"binding", encoded["certificate"]["binding"]},
+                 {"features", encoded["features"]}};
   if (encoded.contains("margins")) header["margins"] = encoded["margins"];
+  if (plan.status == PlanStatus::kAmbiguous) header["hypotheses"] = encoded["estimate"]["hypotheses"];
   constexpr auto kReplace = json::error_handler_t::replace;
   return header.dump(-1, ' ', false, kReplace) + "\n" + encoded.dump(-1, ' ', false, kReplace);
 }

@@ -45,6 +45,18 @@ TEST(ErrorStatus, CliExitCodesAgreeInProcessAndRemote) {
   EXPECT_EQ(CliExitOfHttpAnswer(400, "unknown_field", "/bogus"), CliExit::kInvalidInput);
   EXPECT_EQ(CliExitOfHttpAnswer(413, "payload_too_large", ""), CliExit::kInvalidInput);
   EXPECT_EQ(CliExitOfHttpAnswer(503, "deadline_exceeded", ""), CliExit::kServerFailed);
+  EXPECT_EQ(CliExitOfHttpAnswer(422, "ambiguous", ""), CliExit::kAmbiguous);
+}
+
+TEST(ErrorStatusTest, APlanExitsByStatusThenByTheFeaturesItKept) {
+  EXPECT_EQ(CliExitOfPlan("certified", 9, 9), CliExit::kOk);
+  EXPECT_EQ(CliExitOfPlan("certified", 8, 9), CliExit::kFeaturesDropped);
+  EXPECT_EQ(CliExitOfPlan("infeasible", 9, 9), CliExit::kNotCertified);
+  EXPECT_EQ(CliExitOfPlan("time_limit", 8, 9), CliExit::kNotCertified);
+  EXPECT_EQ(CliExitOfPlan("ambiguous", 8, 9), CliExit::kAmbiguous);
+  // Every exit code is distinct.
+  EXPECT_NE(static_cast<int>(CliExit::kAmbiguous), static_cast<int>(CliExit::kFeaturesDropped));
+  EXPECT_TRUE(IsNotCertifiedCode("ambiguous"));
 }
 
 }  // namespace

@@ -72,6 +72,11 @@ REQUEST_TIMEOUT_S = 120.0
 STARTUP_TIMEOUT_S = 60.0
 STOP_TIMEOUT_S = 30.0
 READY_TIMEOUT_S = 30.0
+# The relative pose of tests/data/scenarios/pinhole-dice-obstacle.json (T_initial_desired).
+DICE_TRUE_R = [[0.8209381969379894, 0.04636276875604324, -0.5691317689968437],
+               [-0.010639715776090998, 0.997767309188753, 0.06593324777712231],
+               [0.5709179216458412, -0.04807172128714619, 0.8195985824512412]]
+DICE_TRUE_T = [0.42, -0.05, 0.18]
 MAX_CORRESPONDENCES = 10000  # the spec's maxItems of PlanRequest.correspondences
 
 
@@ -555,6 +560,12 @@ def grid_correspondences(count, width, height):
     return result
 
 
+def dice_prior(body):
+    """A pose prior at the dice scene's true relative pose (tests/data/scenarios), 5 deg and 2 cm."""
+    return {"R_initial_desired": DICE_TRUE_R, "t_initial_desired": DICE_TRUE_T, "rotation_sigma_deg": 5.0,
+            "translation_sigma_m": 0.02}
+
+
 def compact(body):
     return json.dumps(body, separators=(",", ":"))
 
@@ -916,15 +927,36 @@ class ContractSuite:
             ("image_margin_px 300 (no image left)",
              edit(lambda b: b["constraints"].update(image_margin_px=300)), "invalid_constraint",
              "/constraints/image_margin_px"),
+            ("a pose_prior whose R is not a rotation",
+             edit(lambda b: b.update(pose_prior=dict(dice_prior(b), R_initial_desired=[[2, 0, 0], [0, 1, 0], [0, 0, 1]]))),
+             "invalid_pose_prior", "/pose_prior/R_initial_desired"),
+            ("a pose_prior without translation_sigma_m",
+             edit(lambda b: b.update(pose_prior={k: v for k, v in dice_prior(b).items() if k != "translation_sigma_m"})),
+             "missing_field", "/pose_prior/translation_sigma_m"),
+            ("measurement_noise with intrinsics_relative_sigma 0.7",
+             edit(lambda b: b.update(measurement_noise={"pixel_sigma_px": 1.0, "intrinsics_relative_sigma": 0.7})),
+             "invalid_measurement_noise", "/measurement_noise/intrinsics_relative_sigma"),
         ]
         steps = []
         for label, body, code, field in cases:
             steps.append(("POST %s is 400 %s" % (label, code),
                           lambda server, body=body, code=code, field=field: self.post(server, body, 400, code, field)))
         steps.append(("POST two violations lists both in errors", self.two_violations))
+        steps.append(("POST dice with a pose_prior at its true pose is 201 and says how the prior was used",
+                      self.with_pose_prior))
         steps.append(("POST degrees 4/4 on the fisheye lens is planned and certified",
                       lambda server, body=fisheye: self.require_certified(self.post(server, body, 201))))
         return steps
+
+    def with_pose_prior(self, server):
+        body = self.dice()
+        body["pose_prior"] = dice_prior(body)
+        body["measurement_noise"] = {"pixel_sigma_px": 1.0}
+        plan = self.post(server, body, 201)
+        use = plan["estimate"].get("pose_prior")
+        require(use is not None and use["in_refinement"], "no pose_prior use in %r" % plan["estimate"].keys())
+        require(plan["features"]["kept"] == plan["features"]["given"] == len(body["correspondences"]),
+                "features %r" % plan["features"])
 
     @staticmethod
     def require_certified(plan):

@@ -101,6 +101,43 @@ TEST(MaxMinPlanner, FeasibleObjectiveReturnsACertifiedStraightLineWithoutSolving
   EXPECT_LT((mid - expected).norm(), 1e-12);
 }
 
+// A plane seen in two views with both decompositions in front: whatever the
+// certificate of the planned hypothesis, the plan is ambiguous, not
+// certified; a pose prior at the truth resolves it.
+TEST(MaxMinPlanner, AnAmbiguousEstimateIsNeverCertified) {
+  RandomSceneOptions options;
+  options.min_points = 6;
+  options.max_points = 10;
+  options.planar_probability = 1.0;
+  options.max_xi = 0.0;
+  options.max_noise_px = 0.0;
+  options.max_focal_error = 0.0;
+  int ambiguous = 0;
+  for (std::uint64_t seed = 4000; seed < 4020 && ambiguous < 3; ++seed) {
+    SyntheticScene scene = GenerateRandomScene(seed, options);
+    scene.noise = {NoiseDistribution::kGaussian, 0.5, seed};
+    EstimationProblem problem = RenderEstimationProblem(scene).value();
+    const Result<PlanningRun> run = EstimateAndPlan(problem, PlanConstraints{}, PlannerOptions{});
+    ASSERT_TRUE(run.ok()) << run.error().message;
+    if (!run->estimate.ambiguous) {
+      EXPECT_NE(run->plan.status, PlanStatus::kAmbiguous);
+      continue;
+    }
+    ++ambiguous;
+    EXPECT_EQ(run->plan.status, PlanStatus::kAmbiguous) << "seed " << seed;
+    PosePrior prior;
+    prior.R_initial_desired = scene.R_initial_desired;
+    prior.t_initial_desired_m = scene.t_initial_desired_m;
+    prior.translation_sigma_m = 0.05 * scene.t_initial_desired_m.norm();
+    problem.pose_prior = prior;
+    const Result<PlanningRun> resolved = EstimateAndPlan(problem, PlanConstraints{}, PlannerOptions{});
+    ASSERT_TRUE(resolved.ok()) << resolved.error().message;
+    EXPECT_FALSE(resolved->estimate.ambiguous) << "seed " << seed;
+    EXPECT_NE(resolved->plan.status, PlanStatus::kAmbiguous) << "seed " << seed;
+  }
+  EXPECT_EQ(ambiguous, 3) << "the seeds must exercise the ambiguity";
+}
+
 TEST(MaxMinPlanner, AnUnreachableMarginIsInfeasibleWithTheBindingConstraint) {
   // A margin 10 px larger than the smallest distance of a measured pixel to
   // the border cannot hold at that end, whatever the path.

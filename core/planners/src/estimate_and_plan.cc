@@ -63,6 +63,9 @@ Result<PlanningRun> EstimateAndPlan(const EstimationProblem& problem, const Plan
   Result<Plan> plan = PlanCameraMotion(run.scene, constraints, options);
   if (!plan) return plan.error();
   run.plan = std::move(plan).value();
+  // A certificate for one of several poses the data allow is no promise about
+  // the world: the plan says so instead.
+  if (run.estimate.ambiguous) run.plan.status = PlanStatus::kAmbiguous;
   return run;
 }
 

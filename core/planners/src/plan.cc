@@ -24,6 +24,8 @@ std::string_view PlanStatusName(PlanStatus status) {
       return "solver_failed";
     case PlanStatus::kTimeLimit:
       return "time_limit";
+    case PlanStatus::kAmbiguous:
+      return "ambiguous";
   }
   return "unknown";
 }

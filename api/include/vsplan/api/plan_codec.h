@@ -5,8 +5,11 @@
 // lengths in metres when "metric" is true, else in units of |t_initial_desired|.
 //
 //   {
-//     "status": "certified" | "infeasible" | "solver_failed" | "time_limit",
-//     "certified": bool,                 every constraint holds for every w in [0, 1]
+//     "status": "certified" | "infeasible" | "solver_failed" | "time_limit" | "ambiguous",
+//     "certified": bool,                 every constraint holds for every w in [0, 1] and the
+//                                        estimate is not ambiguous
+//     "features": {"given", "kept", "rejected": [i, ...]},   correspondences given, planned,
+//                                        and rejected as outliers (not planned)
 //     "method": "maxmin" | "sos" | "pbvs",
 //     "metric": bool,
 //     "camera": {...},                   the intrinsics planned with (request format)
@@ -51,6 +54,9 @@ namespace vsplan::api {
 
 inline constexpr int kDefaultPlanSamples = 101;
 inline constexpr int kMaxPlanSamples = 100000;
+
+// The "features" member: what the plan keeps of the correspondences given.
+nlohmann::json EncodeFeatureCounts(const PlanningRun& run);
 
 // Precondition: 2 <= samples <= kMaxPlanSamples.
 nlohmann::json EncodePlan(const PlanningRun& run, int samples = kDefaultPlanSamples);

@@ -13,7 +13,8 @@
 namespace vsplan {
 
 // The scene of an estimate. Only inliers are planned: an outlier's structure
-// is not trusted. The Chesi (28) corrections are the measured pixels minus the
+// is not trusted (the estimate's `rejected` lists the others, and the plan
+// reports them). The Chesi (28) corrections are the measured pixels minus the
 // projections of the estimated points at both ends.
 PlanningScene MakePlanningScene(const EstimationProblem& problem, const RelativePoseEstimate& estimate);
 
@@ -26,6 +27,8 @@ struct PlanningRun {
   double estimation_ms = 0.0;
 };
 
+// The plan's status is kAmbiguous whenever the estimate is ambiguous,
+// whatever the certificate of the chosen hypothesis says.
 Result<PlanningRun> EstimateAndPlan(const EstimationProblem& problem, const PlanConstraints& constraints,
                                     const PlannerOptions& options, const EstimationOptions& estimation_options = {});
 

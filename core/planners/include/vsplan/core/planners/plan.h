@@ -38,8 +38,14 @@ enum class PlanStatus {
   kInfeasible,    // the best path found breaks a constraint (certificate.binding)
   kSolverFailed,  // the solver stopped with an error (solver.status)
   kTimeLimit,     // the time limit ran out before a certified path was found
+  // The estimate is ambiguous (two or more poses fit the pixels equally
+  // well): the path and its certificate hold for the chosen hypothesis only,
+  // so nothing is certified for the world until the request resolves it
+  // (a target model or a pose prior).
+  kAmbiguous,
 };
-std::string_view PlanStatusName(PlanStatus status);  // "certified", "infeasible", "solver_failed", "time_limit"
+// "certified", "infeasible", "solver_failed", "time_limit", "ambiguous"
+std::string_view PlanStatusName(PlanStatus status);
 
 struct SolverReport {
   std::string name;    // "ipopt", "csdp", "pbvs-qp"
