@@ -113,16 +113,14 @@ std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, cons
       std::sqrt(eight_point->msac / n) < threshold / kLinearThresholdFactor) {
     return eight_point;
   }
-  // Five-point RANSAC at the loose threshold and at the refined test's
-  // radius: on eight or nine points every sample's model passes the loose
-  // one and RANSAC keeps the first drawn, a wrong minimum as often as not;
-  // the tight one ranks them. Draws capped as for our own RANSAC.
+  // Five-point RANSAC at the refined test's radius: at the loose threshold,
+  // on eight or nine points, every sample's model passes and RANSAC keeps
+  // the first drawn, a wrong minimum as often as not; the tight one ranks
+  // them. Draws capped as for our own RANSAC.
   const int five_point_draws =
       std::min(options.ransac_max_iterations, RansacIterationsNeeded(kMinInlierShare, 5, options.ransac_confidence));
-  std::vector<Eigen::Matrix3d> others = FivePointEssentialOpenCv(pairs, threshold, five_point_draws);
-  for (const Eigen::Matrix3d& E : FivePointEssentialOpenCv(pairs, threshold / kLinearThresholdFactor, five_point_draws)) {
-    others.push_back(E);
-  }
+  std::vector<Eigen::Matrix3d> others =
+      FivePointEssentialOpenCv(pairs, threshold / kLinearThresholdFactor, five_point_draws);
   // RANSAC at the refined test's radius as well: the loose threshold that
   // keeps weak geometry's true inliers also keeps an outlier a dozen pixels
   // off its epipolar line, and the least-squares refits of LO-RANSAC then
