@@ -590,6 +590,15 @@ Result<RelativePoseEstimate> EstimateFromTwoViews(const UnifiedCamera& camera, c
     Candidate candidate = RefineStart(context, start, GiveUpAbove(candidates, ModelOf(start.model), n));
     if (Usable(candidate)) candidates.push_back(std::move(candidate));
   }
+  const bool general_found = std::any_of(candidates.begin(), candidates.end(), [](const Candidate& candidate) {
+    return candidate.start.model == TranslationModel::kUnitNorm;
+  });
+  if (!general_found && n >= kMinCorrespondencesEssential) {
+    for (const RefinementStart& start : GeneralStartsFromPlane(fits, pairs)) {
+      Candidate candidate = RefineStart(context, start);
+      if (Usable(candidate)) candidates.push_back(std::move(candidate));
+    }
+  }
   if (!problem.measurement_noise) {
     if (const std::optional<double> sigma = EstimateSigma(candidates, declared)) {
       context.selection.pixel_sigma_px = *sigma;

@@ -379,6 +379,16 @@ std::vector<RefinementStart> RefinementStarts(const LinearFits& fits, const std:
   return starts;
 }
 
+std::vector<RefinementStart> GeneralStartsFromPlane(const LinearFits& fits, const std::vector<BearingPair>& pairs) {
+  std::vector<RefinementStart> starts;
+  if (!fits.homography) return starts;
+  AddPlaneStarts(*fits.homography, pairs, /*with_general=*/true, &starts);
+  starts.erase(std::remove_if(starts.begin(), starts.end(),
+                              [](const RefinementStart& start) { return start.model != TranslationModel::kUnitNorm; }),
+               starts.end());
+  return starts;
+}
+
 bool PlaneOrRotationExplainsAll(const LinearFits& fits, const std::vector<BearingPair>& pairs, double threshold_px) {
   for (const std::optional<ModelFit>& fit : {fits.homography, fits.rotation}) {
     if (!fit) continue;

@@ -65,6 +65,13 @@ struct RefinementStart {
 // the rotation (kZero) the rotation. Empty when no fit is usable.
 std::vector<RefinementStart> RefinementStarts(const LinearFits& fits, const std::vector<BearingPair>& pairs);
 
+// The general structure (kUnitNorm) started from each decomposition of the
+// homography, judged on every correspondence in front: the fallback when no
+// essential start refines to a usable minimum (a nearly planar target seen
+// from afar, where the essential fits put points behind a camera and the
+// refinement from them runs off to infinity). Empty without a homography.
+std::vector<RefinementStart> GeneralStartsFromPlane(const LinearFits& fits, const std::vector<BearingPair>& pairs);
+
 // Fewer than 8 correspondences: true when a plane or a rotation explains all
 // of them within the linear threshold (a non-planar scene leaves tens of
 // pixels of parallax).
