@@ -30,7 +30,12 @@ std::string DefaultRos2TwistName(const std::string& robot_id) {
 
 RobotNode::RobotNode(const RobotOptions& options, Robot& robot, LoopClock& clock, RunLog* log,
                      dds::Participant participant)
-    : options_(options), robot_(robot), clock_(clock), log_(log), participant_(std::move(participant)) {}
+    : options_(options),
+      robot_(robot),
+      clock_(clock),
+      log_(log),
+      participant_(std::move(participant)),
+      process_start_ns_(dds::NowNs()) {}
 
 dds::DdsResult<std::unique_ptr<RobotNode>> RobotNode::Create(const RobotOptions& options, Robot& robot,
                                                              LoopClock& clock, RunLog* log) {
@@ -89,6 +94,9 @@ dds::DdsStatus RobotNode::TakeInputs(double now_s) {
   for (const dds::ExecutionControlMessage& command : commands.value()) {
     if (command.robot_id != options_.robot_id) continue;
     if (command.command == dds::ExecutionCommand::kStart) {
+      if (command.stamp_ns < process_start_ns_) continue;  // a previous process's START
+      if (execution_ && execution_->id == command.execution_id) continue;  // re-sent until acknowledged
+      if (pending_start_ == command.execution_id) continue;
       StartExecution(command.execution_id);
     } else {
       if (execution_ && (command.execution_id.empty() || command.execution_id == execution_->id))

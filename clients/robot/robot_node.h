@@ -6,7 +6,13 @@
 // robot_id — TrackingPlan samples, ExecutionControl commands, the latest
 // TrackingReference — and runs one step of the current execution:
 //   START E      a new execution of plan E (at once if the plan arrived, else
-//                when it does); the previous one, if any, is dropped
+//                when it does); the previous one, if any, is dropped. A
+//                START stamped before this process came up is stale (it
+//                started a previous robot process, transient-local history
+//                brings it back): ignored, so that a restarted robot never
+//                resumes an execution on its own; the service re-sends START
+//                until the robot's feedback names the execution (a START of
+//                the current or pending execution changes nothing)
 //   ABORT E      the current execution (E or empty: any) stops, zero twist
 //                within this period, state aborted
 //   references   of the current execution: the last one, advanced to this
@@ -76,6 +82,7 @@ class RobotNode {
   std::optional<std::string> pending_start_;
   std::unique_ptr<Execution> execution_;
   bool logged_idle_ = false;
+  std::int64_t process_start_ns_ = 0;  // wall clock when this node was created
 };
 
 }  // namespace vsplan::robot

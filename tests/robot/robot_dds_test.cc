@@ -124,17 +124,37 @@ void Stream(Service& service, Execution& execution, double lambda1, double timeo
   }
 }
 
-TEST(RobotDdsTest, LateJoiningRobotTracksAStreamedPlanToTheDesiredView) {
+TEST(RobotDdsTest, LateJoiningRobotIgnoresAStaleStartAndTracksOnAFreshOne) {
   constexpr std::uint32_t kDomain = 41;
   const std::filesystem::path directory = TemporaryDirectory("dds-track");
   Service service = Service::Create(kDomain);
   Execution execution{"dds_robot_1"};
-  // The plan and the start are published before the robot exists.
+  // The plan and the start are published before the robot exists: the
+  // robot gets both from the transient-local history, and ignores that START
+  // as stale (it predates the process; a restarted robot must not resume on
+  // its own).
   SendPlanAndStart(service, execution, PlanOf("pinhole-dice-obstacle"));
   RobotProcess robot = StartRobot("pinhole-dice-obstacle", execution.robot_id, kDomain, directory);
   ASSERT_TRUE(robot.child.has_value());
   ASSERT_TRUE(WaitFor([&] { return service.feedback.MatchedWriters() > 0 && service.references.MatchedReaders() > 0; },
                       kDiscoveryTimeoutS));
+  ASSERT_TRUE(WaitFor([&] { return !TakeFeedback(service).empty(); }, kDiscoveryTimeoutS));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  for (const dds::RobotFeedbackMessage& f : TakeFeedback(service)) {
+    EXPECT_TRUE(f.execution_id.empty()) << f.execution_id;
+    EXPECT_EQ(f.state, RobotState::kIdle);
+  }
+  // A fresh START (the service re-sends it until acknowledged) starts the
+  // late-received plan.
+  ASSERT_FALSE(service.control.Write(
+      {execution.robot_id, execution.execution_id, dds::ExecutionCommand::kStart, 2, dds::NowNs()}));
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        for (const dds::RobotFeedbackMessage& f : TakeFeedback(service))
+          if (f.execution_id == execution.execution_id) return true;
+        return false;
+      },
+      kDiscoveryTimeoutS));
   std::optional<RobotState> last;
   std::size_t features = 0;
   Stream(service, execution, 1.0, 60.0, [&](const dds::RobotFeedbackMessage& f) {
