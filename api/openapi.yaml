@@ -91,6 +91,8 @@ servers:
 tags:
   - name: plans
     description: Plan, fetch and draw certified camera paths.
+  - name: executions
+    description: Run a plan on a robot over DDS and follow it.
   - name: operations
     description: Health, readiness, metrics and this document.
 x-vsplan-unmatched-route-responses:
@@ -325,6 +327,146 @@ paths:
         '404':
           $ref: '#/components/responses/PlanNotFound'
 
+  /v1/plans/{id}/executions:
+    post:
+      tags: [executions]
+      operationId: startExecution
+      summary: Run a stored plan on a robot over DDS.
+      description: |
+        Sends the plan once to the robot `robot_id` over DDS (TrackingPlan,
+        api/dds/idl/vsplan_tracking.idl), starts it (ExecutionControl START,
+        re-sent until the robot's feedback names the execution), then streams
+        only the clock of Shen–Chesi (42), w = 1 − e^(−λ1 t), at `rate_hz`
+        until the final reference and the robot's `converged`, a robot-side
+        stop, a cancel, `timeout_s`, or the robot's loss. The execution runs in
+        the server process and survives the HTTP client going away; follow it
+        with `GET /v1/executions/{id}`. For several replicas, prefer
+        `POST /v1/executions` with the plan inline (no plan store is shared).
+      parameters:
+        - $ref: '#/components/parameters/PlanId'
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/ExecutionRequest'
+            example: {robot_id: r1, rate_hz: 100, lambda1: 0.5, lambda2: 2.0, timeout_s: 120}
+      responses:
+        '202':
+          $ref: '#/components/responses/ExecutionStarted'
+        '400':
+          $ref: '#/components/responses/BadExecutionRequest'
+        '404':
+          $ref: '#/components/responses/PlanNotFound'
+        '409':
+          $ref: '#/components/responses/RobotBusy'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '503':
+          $ref: '#/components/responses/DdsUnavailable'
+
+  /v1/executions:
+    post:
+      tags: [executions]
+      operationId: startInlineExecution
+      summary: Run a plan given inline on a robot over DDS.
+      description: |
+        As `POST /v1/plans/{id}/executions`, with the whole plan, as
+        `POST /v1/plans` returned it, in `plan`: any replica can run it, since
+        nothing depends on which replica stored the plan. `plan_id` is the
+        plan's `id` (or `inline` without one). A plan that is not certified
+        is refused (422 `plan_not_certified`) unless `allow_uncertified`; a
+        plan the robot could not track is a 400 naming its field under `/plan`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/InlineExecutionRequest'
+      responses:
+        '202':
+          $ref: '#/components/responses/ExecutionStarted'
+        '400':
+          $ref: '#/components/responses/BadExecutionRequest'
+        '409':
+          $ref: '#/components/responses/RobotBusy'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          description: The plan is not certified and `allow_uncertified` is not true.
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/PlanNotExecutableProblem'
+        '503':
+          $ref: '#/components/responses/DdsUnavailable'
+
+  /v1/executions/{id}:
+    get:
+      tags: [executions]
+      operationId: getExecution
+      summary: An execution's state and the robot's latest feedback.
+      parameters:
+        - $ref: '#/components/parameters/ExecutionId'
+      responses:
+        '200':
+          description: The execution.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Execution'
+        '404':
+          $ref: '#/components/responses/ExecutionNotFound'
+        '503':
+          $ref: '#/components/responses/DdsUnavailable'
+
+  /v1/executions/{id}/cancel:
+    post:
+      tags: [executions]
+      operationId: cancelExecution
+      summary: Stop an execution (ABORT to the robot, zero twist within one of its control periods).
+      description: |
+        The answer shows the execution after the abort was sent (`aborted`);
+        an execution that already ended is left as it is (idempotent). No body.
+      parameters:
+        - $ref: '#/components/parameters/ExecutionId'
+      responses:
+        '200':
+          description: The execution after the cancel.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Execution'
+        '404':
+          $ref: '#/components/responses/ExecutionNotFound'
+        '503':
+          $ref: '#/components/responses/DdsUnavailable'
+
+  /v1/executions/{id}/plot.svg:
+    get:
+      tags: [executions]
+      operationId: getExecutionPlot
+      summary: Planned beside executed, as SVG.
+      description: |
+        Two panels of the plan plot (`GET /v1/plans/{id}/plot.svg`): left the
+        plan (`<svg class="planned">`), right the run (`<svg class="executed">`):
+        the features the robot measured, by correspondence index, and the
+        camera path dead-reckoned from the twists it reported, in the plan's
+        units.
+      parameters:
+        - $ref: '#/components/parameters/ExecutionId'
+      responses:
+        '200':
+          description: The plot.
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+        '404':
+          $ref: '#/components/responses/ExecutionNotFound'
+        '503':
+          $ref: '#/components/responses/DdsUnavailable'
+
   /healthz:
     get:
       tags: [operations]
@@ -381,6 +523,11 @@ paths:
         | `vsplan_idle_workers` | gauge | | of those, the ones waiting for a request |
         | `vsplan_worker_crashes_total` | counter | | planning workers that died on a request (answered 500 `solver_crashed`) |
         | `vsplan_worker_restarts_total` | counter | | planning workers replaced (crashed, or killed at a deadline) |
+        | `vsplan_executions_total` | counter | `state` | executions ended, by final state |
+        | `vsplan_execution_feedback_age_seconds` | histogram | | time between two feedback samples of a robot in an execution |
+        | `vsplan_executions_active` | gauge | | executions pending or tracking |
+        | `vsplan_execution_reference_rate_hz` | gauge | | reference rate the last ended execution achieved |
+        | `vsplan_execution_reference_rate_ratio` | gauge | | mean over ended executions of achieved / asked reference rate |
       responses:
         '200':
           description: The metrics.
@@ -404,6 +551,13 @@ paths:
 
 components:
   parameters:
+    ExecutionId:
+      name: id
+      in: path
+      required: true
+      description: The `id` of an execution returned by a `POST` that started it.
+      schema:
+        type: string
     PlanId:
       name: id
       in: path
@@ -413,6 +567,49 @@ components:
         type: string
 
   responses:
+    ExecutionStarted:
+      description: The execution was created (state `pending`); it runs in the server from now on.
+      headers:
+        Location:
+          description: '`/v1/executions/{id}`'
+          required: true
+          schema:
+            type: string
+            pattern: '^/v1/executions/[0-9a-f]{32}$'
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/Execution'
+    BadExecutionRequest:
+      description: The execution request is not valid (`field` names the member).
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/RequestProblem'
+    RobotBusy:
+      description: The robot already runs an execution (`execution_id`).
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/RobotBusyProblem'
+    ExecutionNotFound:
+      description: No execution has this id (never created, or forgotten after 1000 newer ones).
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/ExecutionNotFoundProblem'
+    DdsUnavailable:
+      description: The server runs without DDS (`--dds-config none`, or DDS failed to start).
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/ServiceUnavailableProblem'
+    UnsupportedMediaType:
+      description: The body is not `application/json`.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/UnsupportedMediaTypeProblem'
     PlanNotFound:
       description: No plan has this id (never created, or dropped from the store).
       content:
@@ -1228,6 +1425,9 @@ components:
         Server: `solver_crashed` (500, a planning worker died),
         `internal_error` (500, a bug), `deadline_exceeded` (503, the request
         timeout ran out) and `not_ready` (503, no planning worker).
+        Executions: `execution_not_found` (404), `robot_busy` (409),
+        `plan_not_certified` and `plan_not_trackable` (422),
+        `dds_unavailable` (503, the server runs without DDS).
       enum: [invalid_json, unknown_field, missing_field, wrong_type, out_of_range, non_finite, invalid_value,
              invalid_camera, too_few_correspondences, non_finite_pixel, pixel_out_of_image, pixel_not_back_projectable,
              duplicate_correspondence, target_model_size_mismatch, invalid_target_model, invalid_scale,
@@ -1235,7 +1435,8 @@ components:
              no_solution_in_front, too_few_inliers, degenerate_geometry, scale_required, method_unsupported,
              infeasible, time_limit, solver_failed,
              bad_request, uri_too_long, not_found, plan_not_found, method_not_allowed, payload_too_large, unsupported_media_type,
-             solver_crashed, internal_error, deadline_exceeded, not_ready]
+             solver_crashed, internal_error, deadline_exceeded, not_ready,
+             execution_not_found, robot_busy, plan_not_certified, plan_not_trackable, dds_unavailable]
 
     RequestErrorCode:
       description: The codes of a 400 on `POST /v1/plans` (see ErrorCode).
@@ -1335,6 +1536,108 @@ components:
             - required: [margins]
             - required: [binding]
 
+    ExecutionRequest:
+      type: object
+      additionalProperties: false
+      required: [robot_id]
+      properties:
+        robot_id: {type: string, pattern: '^[A-Za-z0-9_.-]{1,128}$', description: The robot's `--robot-id`.}
+        rate_hz: {type: number, exclusiveMinimum: 0, maximum: 10000, default: 100, description: References per second.}
+        lambda1: {type: number, exclusiveMinimum: 0, maximum: 100, default: 0.5, description: 'Shen–Chesi (42), 1/s.'}
+        lambda2: {type: number, exclusiveMinimum: 0, maximum: 100, default: 2.0, description: 'Shen–Chesi (43), 1/s.'}
+        timeout_s: {type: number, exclusiveMinimum: 0, maximum: 86400, default: 120}
+        metres_per_unit: {type: number, exclusiveMinimum: 0, maximum: 1000000, default: 1, description: 'The alpha of Shen–Chesi (44) for a plan that is not metric.'}
+        allow_uncertified: {type: boolean, default: false}
+    InlineExecutionRequest:
+      type: object
+      additionalProperties: false
+      required: [robot_id, plan]
+      properties:
+        robot_id: {type: string, pattern: '^[A-Za-z0-9_.-]{1,128}$'}
+        rate_hz: {type: number, exclusiveMinimum: 0, maximum: 10000, default: 100}
+        lambda1: {type: number, exclusiveMinimum: 0, maximum: 100, default: 0.5}
+        lambda2: {type: number, exclusiveMinimum: 0, maximum: 100, default: 2.0}
+        timeout_s: {type: number, exclusiveMinimum: 0, maximum: 86400, default: 120}
+        metres_per_unit: {type: number, exclusiveMinimum: 0, maximum: 1000000, default: 1}
+        allow_uncertified: {type: boolean, default: false}
+        plan: {type: object, description: 'A plan as `POST /v1/plans` returned it (schema Plan).'}
+    Execution:
+      type: object
+      additionalProperties: false
+      required: [id, plan_id, robot_id, state, w, robot_w, feature_error_rms_px, feature_error_norm, visible_features,
+                 feedback_age_s, elapsed_s, references_sent, reference_rate_hz, rate_hz, lambda1, lambda2, timeout_s, reason]
+      properties:
+        id: {type: string, pattern: '^[0-9a-f]{32}$'}
+        plan_id: {type: string}
+        robot_id: {type: string}
+        state:
+          description: |
+            `pending` (sent, the robot has not taken it yet), `tracking`; the
+            ends: `converged` (the robot reached the final reference),
+            `aborted` (cancelled, or the server shut down), `watchdog` (the
+            robot stopped: references late), `lost_features` (the robot
+            stopped: too few features), `timeout` (`timeout_s` passed),
+            `robot_lost` (the robot vanished, fell silent or restarted).
+          enum: [pending, tracking, converged, aborted, watchdog, lost_features, timeout, robot_lost]
+        w: {type: number, minimum: 0, maximum: 1, description: The path parameter of the last reference sent.}
+        robot_w: {type: [number, 'null'], description: The w the robot last tracked.}
+        feature_error_rms_px: {type: [number, 'null'], description: 'RMS of |pixel − planned pixel| over the tracked features, from the latest feedback.'}
+        feature_error_norm: {type: [number, 'null'], description: '|s − s_p(w)| on the virtual plane.'}
+        visible_features: {type: [integer, 'null'], description: Planned features the robot measured and used.}
+        feedback_age_s: {type: [number, 'null'], description: Seconds since the latest feedback (null before the first).}
+        elapsed_s: {type: number, minimum: 0, description: Since the POST (until the end, once ended).}
+        references_sent: {type: integer, minimum: 0}
+        reference_rate_hz: {type: [number, 'null'], description: Reference rate achieved.}
+        rate_hz: {type: number}
+        lambda1: {type: number}
+        lambda2: {type: number}
+        timeout_s: {type: number}
+        reason: {type: [string, 'null'], description: Why it ended, for a person.}
+    RobotBusyProblem:
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code, field, execution_id]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 409}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: robot_busy}
+        field: {const: /robot_id}
+        execution_id: {type: string, description: The robot's active execution.}
+    ExecutionNotFoundProblem:
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 404}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {const: execution_not_found}
+    PlanNotExecutableProblem:
+      description: '`plan_not_certified`: the plan is not certified (field `/allow_uncertified`); `plan_not_trackable`: a stored plan the robot cannot track.'
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail, code, field]
+      properties:
+        type: {$ref: '#/components/schemas/ProblemType'}
+        title: {$ref: '#/components/schemas/ProblemTitle'}
+        status: {const: 422}
+        detail: {$ref: '#/components/schemas/ProblemDetail'}
+        code: {enum: [plan_not_certified, plan_not_trackable]}
+        field: {$ref: '#/components/schemas/JsonPointer'}
+        errors:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [code, field, message]
+            properties:
+              code: {type: string}
+              field: {$ref: '#/components/schemas/JsonPointer'}
+              message: {type: string}
+
     PlanNotFoundProblem:
       type: object
       additionalProperties: false
@@ -1413,8 +1716,8 @@ components:
         status: {const: 503}
         detail: {$ref: '#/components/schemas/ProblemDetail'}
         code:
-          description: '`deadline_exceeded`: the request took longer than `--request-timeout-ms` (its worker was freed); `not_ready`: no planning worker is running (see `GET /readyz`).'
-          enum: [deadline_exceeded, not_ready]
+          description: '`deadline_exceeded`: the request took longer than `--request-timeout-ms` (its worker was freed); `not_ready`: no planning worker is running (see `GET /readyz`); `dds_unavailable`: the execution routes have no DDS.'
+          enum: [deadline_exceeded, not_ready, dds_unavailable]
 
     UriTooLongProblem:
       type: object

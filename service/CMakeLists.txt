@@ -21,6 +21,10 @@ add_executable(vsplan-server
   src/metrics.cc
   src/problem.cc
   src/http_service.cc
+  src/execution_manager.cc
+  src/execution_request.cc
+  src/execution_routes.cc
+  src/execution_plot.cc
 )
-target_link_libraries(vsplan-server PRIVATE vsplan::api vsplan::plot vsplan::core PkgConfig::HTTPLIB Threads::Threads
+target_link_libraries(vsplan-server PRIVATE vsplan::api vsplan::plot vsplan::dds vsplan::core PkgConfig::HTTPLIB Threads::Threads
   nlohmann_json::nlohmann_json vsplan_warnings)

@@ -40,6 +40,7 @@ void Fail(httplib::Response& response, const Problem& problem) {
 
 // Route templates for metrics and logs.
 std::string RouteOf(const std::string& path) {
+  if (std::string route = ExecutionRoutes::RouteOf(path); !route.empty()) return route;
   static const std::regex plan(std::string("^/v1/plans/") + kPlanIdPattern + "$");
   static const std::regex plot(std::string("^/v1/plans/[^/]+/plot\\.svg$"));
   static const std::regex any_plan("^/v1/plans/[^/]+$");
@@ -105,8 +106,9 @@ std::string IsoTimeNow() {
 
 }  // namespace
 
-HttpService::HttpService(const ServerOptions& options, WorkerPool& pool, PlanStore& store, Metrics& metrics)
-    : options_(options), pool_(pool), store_(store), metrics_(metrics) {}
+HttpService::HttpService(const ServerOptions& options, WorkerPool& pool, PlanStore& store, Metrics& metrics,
+                         ExecutionRoutes* executions)
+    : options_(options), pool_(pool), store_(store), metrics_(metrics), executions_(executions) {}
 
 void HttpService::Register(httplib::Server& server) {
   server.set_tcp_nodelay(true);  // without it keep-alive requests take 27-90 ms (docs/dependencies.md §3.4)
@@ -129,6 +131,13 @@ void HttpService::Register(httplib::Server& server) {
   server.Get("/readyz", [this](const auto& q, auto& r) { GetReady(q, r); });
   server.Get("/metrics", [this](const auto& q, auto& r) { GetMetrics(q, r); });
   server.Get("/openapi.yaml", [](const auto&, auto& r) { r.set_content(kOpenApiYaml, "application/yaml"); });
+  if (executions_) {
+    executions_->Register(server, &Fail);
+    for (const char* path : {"/v1/plans/([^/]+)/executions", "/v1/executions", "/v1/executions/([^/]+)/cancel"})
+      AddMethodNotAllowed(server, path, "POST");
+    for (const char* path : {"/v1/executions/([^/]+)", "/v1/executions/([^/]+)/plot\\.svg"})
+      AddMethodNotAllowed(server, path, "GET");
+  }
   AddMethodNotAllowed(server, "/v1/plans", "POST");
   for (const char* path :
        {"/v1/plans/([^/]+)", "/v1/plans/([^/]+)/plot\\.svg", "/healthz", "/readyz", "/metrics", "/openapi.yaml"})
@@ -271,6 +280,7 @@ void HttpService::GetMetrics(const httplib::Request&, httplib::Response& respons
   gauges.idle_workers = pool_.idle();
   gauges.worker_crashes = pool_.crashes();
   gauges.worker_restarts = pool_.restarts();
+  gauges.active_executions = executions_ ? executions_->active() : 0;
   response.set_content(metrics_.Render(gauges), "text/plain; version=0.0.4");
 }
 

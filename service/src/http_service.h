@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "execution_routes.h"
 #include "metrics.h"
 #include "plan_store.h"
 #include "server_options.h"
@@ -17,7 +18,9 @@ namespace vsplan::service {
 
 class HttpService {
  public:
-  HttpService(const ServerOptions& options, WorkerPool& pool, PlanStore& store, Metrics& metrics);
+  // `executions` may be null (no execution routes).
+  HttpService(const ServerOptions& options, WorkerPool& pool, PlanStore& store, Metrics& metrics,
+              ExecutionRoutes* executions = nullptr);
   // Routes, error handlers, the request log and the socket settings.
   void Register(httplib::Server& server);
 
@@ -34,6 +37,7 @@ class HttpService {
   WorkerPool& pool_;
   PlanStore& store_;
   Metrics& metrics_;
+  ExecutionRoutes* executions_;
 };
 
 // The OpenAPI document, embedded at build time from api/openapi.yaml.

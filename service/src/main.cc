@@ -4,7 +4,12 @@
 // are closed and the process exits 0. Run as `vsplan-server --worker-fd=N`
 // it is a planning worker (planning_worker.h), which the server starts itself.
 
+// Eigen (through execution_manager.h) before httplib.h, whose <resolv.h>
+// defines a _res macro that breaks Eigen's product kernels.
+#include "execution_manager.h"
+// clang-format off
 #include <httplib.h>
+// clang-format on
 #include <signal.h>
 #include <unistd.h>
 
@@ -38,6 +43,18 @@ sigset_t TerminationSignals() {
   return signals;
 }
 
+// The DDS side of the executions (null with --dds-config none, or when DDS
+// cannot start: the server still plans, the execution routes answer 503).
+std::unique_ptr<ExecutionManager> StartExecutions(const ServerOptions& options, Metrics& metrics) {
+  if (options.dds_config == "none") return nullptr;
+  vsplan::dds::DomainOptions domain{options.dds_domain, std::nullopt};
+  if (options.dds_config == "loopback") domain.config_xml = vsplan::dds::LoopbackConfigXml();
+  std::string error;
+  std::unique_ptr<ExecutionManager> manager = ExecutionManager::Create(domain, metrics, &error);
+  if (!manager) std::fprintf(stderr, "vsplan-server: DDS unavailable, executions disabled: %s\n", error.c_str());
+  return manager;
+}
+
 int Serve(const ServerOptions& options) {
   ::signal(SIGPIPE, SIG_IGN);
   // Every thread inherits the blocked set; one thread takes the signals.
@@ -46,8 +63,10 @@ int Serve(const ServerOptions& options) {
   WorkerPool pool(SelfExecutable(), options.workers);
   PlanStore store(options.plan_store_size);
   Metrics metrics;
+  std::unique_ptr<ExecutionManager> executions = StartExecutions(options, metrics);
+  ExecutionRoutes execution_routes(store, executions.get());
   httplib::Server server;
-  HttpService service(options, pool, store, metrics);
+  HttpService service(options, pool, store, metrics, &execution_routes);
   service.Register(server);
   const int port = options.port == 0 ? server.bind_to_any_port(options.host) : options.port;
   if (port <= 0 || (options.port != 0 && !server.bind_to_port(options.host, port))) {
@@ -65,6 +84,7 @@ int Serve(const ServerOptions& options) {
   server.listen_after_bind();
   ::kill(::getpid(), SIGTERM);  // wakes the stopper if listening ended otherwise
   stopper.join();
+  if (executions) executions->Shutdown();  // ABORT to every robot still tracking
   pool.Shutdown();
   return 0;
 }

@@ -39,6 +39,21 @@ void Metrics::RecordPlan(const std::string& status, const std::string& method, d
   solver_by_method_[method].Observe(planning_seconds);
 }
 
+void Metrics::RecordFeedbackAge(double seconds) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  feedback_age_.Observe(seconds);
+}
+
+void Metrics::RecordExecutionEnd(const std::string& state, std::optional<double> reference_rate_hz,
+                                 double target_rate_hz) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  ++executions_by_state_[state];
+  if (!reference_rate_hz || target_rate_hz <= 0.0) return;
+  reference_rate_ratio_sum_ += *reference_rate_hz / target_rate_hz;
+  ++reference_rate_count_;
+  last_reference_rate_hz_ = *reference_rate_hz;
+}
+
 void Metrics::RenderHistogram(std::string* out, const std::string& name, const std::string& labels,
                               const Histogram& histogram) {
   const std::string prefix = labels.empty() ? "" : labels + ",";
@@ -46,8 +61,9 @@ void Metrics::RenderHistogram(std::string* out, const std::string& name, const s
     *out +=
         name + "_bucket{" + prefix + "le=\"" + Label(kBuckets[i]) + "\"} " + std::to_string(histogram.counts[i]) + "\n";
   *out += name + "_bucket{" + prefix + "le=\"+Inf\"} " + std::to_string(histogram.count) + "\n";
-  *out += name + "_sum{" + labels + "} " + Number(histogram.sum) + "\n";
-  *out += name + "_count{" + labels + "} " + std::to_string(histogram.count) + "\n";
+  const std::string braced = labels.empty() ? "" : "{" + labels + "}";
+  *out += name + "_sum" + braced + " " + Number(histogram.sum) + "\n";
+  *out += name + "_count" + braced + " " + std::to_string(histogram.count) + "\n";
 }
 
 std::string Metrics::Render(const Gauges& gauges) const {
@@ -73,6 +89,13 @@ std::string Metrics::Render(const Gauges& gauges) const {
   out += "# TYPE vsplan_planning_duration_seconds histogram\n";
   for (const auto& [method, histogram] : solver_by_method_)
     RenderHistogram(&out, "vsplan_planning_duration_seconds", "method=\"" + method + "\"", histogram);
+  out += "# HELP vsplan_executions_total Executions ended, by final state.\n";
+  out += "# TYPE vsplan_executions_total counter\n";
+  for (const auto& [state, count] : executions_by_state_)
+    out += "vsplan_executions_total{state=\"" + state + "\"} " + std::to_string(count) + "\n";
+  out += "# HELP vsplan_execution_feedback_age_seconds Time between two feedback samples of a robot in an execution.\n";
+  out += "# TYPE vsplan_execution_feedback_age_seconds histogram\n";
+  RenderHistogram(&out, "vsplan_execution_feedback_age_seconds", "", feedback_age_);
   const auto gauge = [&](const char* name, const char* help, const std::string& value, const char* type = "gauge") {
     out +=
         std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " " + type + "\n" + name + " " + value + "\n";
@@ -86,6 +109,11 @@ std::string Metrics::Render(const Gauges& gauges) const {
         std::to_string(gauges.worker_crashes), "counter");
   gauge("vsplan_worker_restarts_total", "Planning workers replaced (crashed or killed at a deadline).",
         std::to_string(gauges.worker_restarts), "counter");
+  gauge("vsplan_executions_active", "Executions pending or tracking.", std::to_string(gauges.active_executions));
+  gauge("vsplan_execution_reference_rate_hz", "Reference rate achieved by the last ended execution (Hz).",
+        Number(last_reference_rate_hz_));
+  gauge("vsplan_execution_reference_rate_ratio", "Mean over ended executions of achieved / asked reference rate.",
+        Number(reference_rate_count_ > 0 ? reference_rate_ratio_sum_ / reference_rate_count_ : 0.0));
   return out;
 }
 

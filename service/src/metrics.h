@@ -2,11 +2,13 @@
 // The server's Prometheus metrics (text format 0.0.4): requests by route,
 // method and status, request latency and solver time histograms, plans by
 // status and method, worker crashes, deadline overruns, and gauges given at
-// render time (plan store size, workers). Thread-safe.
+// render time (plan store size, workers); executions by final state, the
+// robots' feedback age and the reference rate achieved. Thread-safe.
 
 #include <array>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <tuple>
 
@@ -19,12 +21,18 @@ struct Gauges {
   int idle_workers = 0;
   long long worker_crashes = 0;
   long long worker_restarts = 0;
+  int active_executions = 0;
 };
 
 class Metrics {
  public:
   void RecordRequest(const std::string& route, const std::string& method, int status, double seconds);
   void RecordPlan(const std::string& status, const std::string& method, double planning_seconds);
+  // Executions (execution_manager.h): the time between two feedback samples
+  // of a robot, and each execution's end with the reference rate it achieved
+  // (nullopt: fewer than two references) against the rate asked for.
+  void RecordFeedbackAge(double seconds);
+  void RecordExecutionEnd(const std::string& state, std::optional<double> reference_rate_hz, double target_rate_hz);
   std::string Render(const Gauges& gauges) const;
 
  private:
@@ -44,6 +52,12 @@ class Metrics {
   std::map<std::string, Histogram> latency_by_route_;
   std::map<std::pair<std::string, std::string>, long long> plans_;
   std::map<std::string, Histogram> solver_by_method_;
+  std::map<std::string, long long> executions_by_state_;
+  Histogram feedback_age_;
+  // Achieved reference rate as a fraction of the asked rate, summed over ended executions.
+  double reference_rate_ratio_sum_ = 0.0;
+  long long reference_rate_count_ = 0;
+  double last_reference_rate_hz_ = 0.0;
 };
 
 }  // namespace vsplan::service

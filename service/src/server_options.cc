@@ -10,6 +10,7 @@ namespace vsplan::service {
 const char* const kServerUsage =
     "usage: vsplan-server [--host H] [--port P] [--threads N] [--workers N] [--max-body-bytes B]\n"
     "                     [--plan-store-size N] [--request-timeout-ms MS]\n"
+    "                     [--dds-domain ID] [--dds-config env|loopback|none]\n"
     "Each flag also reads VSPLAN_<FLAG> from the environment (flags win); --port 0 picks a free\n"
     "port. Prints {\"listening\": \"http://HOST:PORT\"} on standard output when ready.\n";
 
@@ -46,6 +47,12 @@ std::map<std::string, Setter> Setters() {
       {"workers", IntegerSetter(&ServerOptions::workers, 0, 256)},
       {"max-body-bytes", IntegerSetter(&ServerOptions::max_body_bytes, 1024, 1LL << 30)},
       {"plan-store-size", IntegerSetter(&ServerOptions::plan_store_size, 1, 10000000)},
+      {"dds-domain", IntegerSetter(&ServerOptions::dds_domain, 0, 232)},
+      {"dds-config",
+       [](const std::string& text, ServerOptions& o) {
+         o.dds_config = text;
+         return text == "env" || text == "loopback" || text == "none";
+       }},
       {"request-timeout-ms",
        [](const std::string& text, ServerOptions& o) {
          const std::optional<long long> value = ParseInteger(text, 1, 3600000);

@@ -376,6 +376,9 @@ class Server:
         environment.update(self.extra_env)
         self._stderr_file = tempfile.TemporaryFile()
         command = [self.binary, "--host", "127.0.0.1", "--port", "0"] + self.flags
+        if "--dds-config" not in self.flags:
+            # DDS on 127.0.0.1 only, in a domain of the contract test's own.
+            command += ["--dds-config", "loopback", "--dds-domain", str(CONTRACT_DDS_DOMAIN)]
         self.process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=self._stderr_file,
                                         stdin=subprocess.DEVNULL, env=environment)
         line = self._read_first_line()
@@ -788,6 +791,12 @@ class ContractSuite:
             ("404 not_found on unknown paths", self.not_found),
             ("a malformed request line is 400 bad_request", self.malformed_http),
             ("a request target of 9000 bytes is 414 uri_too_long", self.long_uri),
+            ("executions: 202 + Location, GET, 409 robot_busy, cancel 200 aborted, plot.svg with both panels",
+             self.execution_lifecycle),
+            ("executions: inline plan 202, uncertified 422 unless allow_uncertified, broken plan 400 under /plan",
+             self.execution_inline),
+            ("executions: bad bodies 400 naming the field, 415, unknown plan 404, unknown execution 404",
+             self.execution_errors),
             ("GET /metrics is 200 text/plain; version=0.0.4 with the spec's families", self.metrics),
             ("`vsplan plan --server`: the server's plan (exit 0), 3 for scale_required, 5 for infeasible, "
              "6 when no server listens", self.cli_remote),
@@ -1038,10 +1047,110 @@ class ContractSuite:
         body["correspondences"][5]["desired"] = [10.0, 10.0]
         self.post(server, body, 422, "too_few_correspondences")
 
+    # ------------------------------------------------------------ executions
+    def stored_dice(self):
+        require("pinhole-dice-obstacle" in self.stored, "the dice plan was not stored")
+        return self.stored["pinhole-dice-obstacle"]
+
+    def start_execution(self, server, plan_id, body, status=202, code=None, field=None):
+        response = server.request("POST", "/v1/plans/%s/executions" % plan_id, compact(body))
+        answer = self.check(response, "POST", "/v1/plans/{id}/executions", status, code, field)
+        if status == 202:
+            require(response.header("Location") == "/v1/executions/" + answer["id"],
+                    "Location %r is not /v1/executions/%s" % (response.header("Location"), answer["id"]))
+            require(answer["state"] == "pending" and answer["plan_id"] == plan_id and answer["robot_id"] == body["robot_id"],
+                    "a new execution %r" % answer)
+        return answer
+
+    def cancel(self, server, execution_id, status=200, code=None):
+        return self.check(server.request("POST", "/v1/executions/%s/cancel" % execution_id, ""), "POST",
+                          "/v1/executions/{id}/cancel", status, code)
+
+    def execution_lifecycle(self, server):
+        plan_id, plan = self.stored_dice()
+        started = self.start_execution(server, plan_id, {"robot_id": "contract-robot-1", "rate_hz": 50,
+                                                          "lambda1": 1.0, "timeout_s": 30})
+        require(started["rate_hz"] == 50 and started["lambda1"] == 1.0 and started["lambda2"] == 2.0,
+                "settings not echoed: %r" % started)
+        got = self.check(server.request("GET", "/v1/executions/" + started["id"]), "GET", "/v1/executions/{id}", 200)
+        require(got["id"] == started["id"] and got["state"] == "pending", "GET %r" % got)
+        # No robot answers: it stays pending, and the robot is busy meanwhile.
+        busy = self.start_execution(server, plan_id, {"robot_id": "contract-robot-1"}, 409, "robot_busy", "/robot_id")
+        require(busy["execution_id"] == started["id"], "409 names %r" % busy.get("execution_id"))
+        other = self.start_execution(server, plan_id, {"robot_id": "contract-robot-2"})
+        svg = self.check(server.request("GET", "/v1/executions/%s/plot.svg" % started["id"]), "GET",
+                         "/v1/executions/{id}/plot.svg", 200)
+        root = ElementTree.fromstring(svg)
+        classes = [child.get("class") for child in root if child.tag.endswith("svg")]
+        require(classes == ["planned", "executed"], "plot panels %r" % classes)
+        require(feature_paths(svg, "execution plot") == len(plan["image_trajectories"]) * 2,
+                "the execution plot has %d feature paths" % feature_paths(svg, "execution plot"))
+        for execution_id in (started["id"], other["id"]):
+            cancelled = self.cancel(server, execution_id)
+            require(cancelled["state"] == "aborted" and cancelled["reason"] == "cancelled", "cancel %r" % cancelled)
+        again = self.cancel(server, started["id"])
+        require(again["state"] == "aborted", "a second cancel changed the state: %r" % again)
+        # The robot is free again.
+        self.cancel(server, self.start_execution(server, plan_id, {"robot_id": "contract-robot-1"})["id"])
+
+    def execution_inline(self, server):
+        plan_id, plan = self.stored_dice()
+        def post(body, status, code=None, field=None):
+            response = server.request("POST", "/v1/executions", compact(body))
+            answer = self.check(response, "POST", "/v1/executions", status, code, field)
+            if status == 202:
+                require(response.header("Location") == "/v1/executions/" + answer["id"], "Location")
+            return answer
+        started = post({"robot_id": "contract-inline", "plan": plan}, 202)
+        require(started["plan_id"] == plan_id, "inline plan_id %r, expected the plan's id" % started["plan_id"])
+        self.cancel(server, started["id"])
+        uncertified = copy.deepcopy(plan)
+        uncertified["certified"] = False
+        post({"robot_id": "contract-inline", "plan": uncertified}, 422, "plan_not_certified", "/allow_uncertified")
+        allowed = post({"robot_id": "contract-inline", "plan": uncertified, "allow_uncertified": True}, 202)
+        self.cancel(server, allowed["id"])
+        broken = copy.deepcopy(plan)
+        del broken["trajectory"]
+        answer = post({"robot_id": "contract-inline", "plan": broken}, 400)
+        require(answer["field"].startswith("/plan"), "a broken inline plan's field %r" % answer["field"])
+        post({"robot_id": "contract-inline"}, 400, "missing_field", "/plan")
+        post({"robot_id": "contract-inline", "plan": []}, 400, "wrong_type", "/plan")
+
+    def execution_errors(self, server):
+        plan_id, _ = self.stored_dice()
+        for body, code, field in (({}, "missing_field", "/robot_id"),
+                                  ({"robot_id": 3}, "wrong_type", "/robot_id"),
+                                  ({"robot_id": "a b"}, "invalid_value", "/robot_id"),
+                                  ({"robot_id": "r", "rate_hz": 0}, "out_of_range", "/rate_hz"),
+                                  ({"robot_id": "r", "rate_hz": "fast"}, "wrong_type", "/rate_hz"),
+                                  ({"robot_id": "r", "lambda1": -1}, "out_of_range", "/lambda1"),
+                                  ({"robot_id": "r", "lambda2": 1000}, "out_of_range", "/lambda2"),
+                                  ({"robot_id": "r", "timeout_s": 0}, "out_of_range", "/timeout_s"),
+                                  ({"robot_id": "r", "allow_uncertified": 1}, "wrong_type", "/allow_uncertified"),
+                                  ({"robot_id": "r", "plan": {}}, "unknown_field", "/plan"),
+                                  ({"robot_id": "r", "speed": 1}, "unknown_field", "/speed")):
+            self.start_execution(server, plan_id, body, 400, code, field)
+        response = server.request("POST", "/v1/plans/%s/executions" % plan_id, "{nope")
+        self.check(response, "POST", "/v1/plans/{id}/executions", 400, "invalid_json")
+        response = server.request("POST", "/v1/plans/%s/executions" % plan_id, "robot_id=r", content_type="text/plain")
+        self.check(response, "POST", "/v1/plans/{id}/executions", 415, "unsupported_media_type")
+        response = server.request("POST", "/v1/executions", "robot_id=r", content_type="text/plain")
+        self.check(response, "POST", "/v1/executions", 415, "unsupported_media_type")
+        self.start_execution(server, ZERO_ID, {"robot_id": "r"}, 404, "plan_not_found")
+        for method, template in (("GET", "/v1/executions/{id}"), ("POST", "/v1/executions/{id}/cancel"),
+                                 ("GET", "/v1/executions/{id}/plot.svg")):
+            for execution_id in (ZERO_ID, "no-such-execution"):
+                path = template.replace("{id}", execution_id)
+                self.check(server.request(method, path, "" if method == "POST" else None), method, template, 404,
+                           "execution_not_found")
+
     def not_allowed(self, server):
         plan_id = next(iter(self.stored.values()))[0] if self.stored else "0123456789abcdef0123456789abcdef"
         concrete = {"/v1/plans/{id}": "/v1/plans/" + plan_id, "/v1/plans/{id}/plot.svg": "/v1/plans/%s/plot.svg" %
-                    plan_id}
+                    plan_id, "/v1/plans/{id}/executions": "/v1/plans/%s/executions" % plan_id,
+                    "/v1/executions/{id}": "/v1/executions/" + ZERO_ID,
+                    "/v1/executions/{id}/cancel": "/v1/executions/%s/cancel" % ZERO_ID,
+                    "/v1/executions/{id}/plot.svg": "/v1/executions/%s/plot.svg" % ZERO_ID}
         for template, item in self.spec.document["paths"].items():
             allowed = {m.upper() for m in HTTP_METHODS if m in item}
             path = concrete.get(template, template)
@@ -1111,7 +1220,19 @@ class ContractSuite:
             body = self.check(server.request("GET", "/readyz"), "GET", "/readyz", 503)
             require(body["workers"] == 0 and body["idle_workers"] == 0, "readyz %r with --workers 0" % body)
 
+        def no_dds(server):
+            body = {"robot_id": "r"}
+            self.check(server.request("POST", "/v1/plans/%s/executions" % ZERO_ID, compact(body)), "POST",
+                       "/v1/plans/{id}/executions", 404, "plan_not_found")
+            self.check(server.request("POST", "/v1/executions", compact(dict(body, plan=self.stored_dice()[1]))),
+                       "POST", "/v1/executions", 503, "dds_unavailable")
+            for method, template in (("GET", "/v1/executions/{id}"), ("POST", "/v1/executions/{id}/cancel"),
+                                     ("GET", "/v1/executions/{id}/plot.svg")):
+                self.check(server.request(method, template.replace("{id}", ZERO_ID), "" if method == "POST" else None),
+                           method, template, 503, "dds_unavailable")
+
         return [("GET /readyz is 503 not_ready", not_ready),
+                ("with --dds-config none the execution routes are 503 dds_unavailable", no_dds),
                 ("POST dice is 503 not_ready", lambda s: self.post(s, self.dice(), 503, "not_ready")),
                 ("GET /healthz is 200", self.health)]
 
@@ -1156,7 +1277,8 @@ class ContractSuite:
         self.run_server("server --request-timeout-ms 1", ["--request-timeout-ms", "1"], {}, self.deadline_steps())
         self.run_server("server with VSPLAN_WORKER_CRASH_ON_METHOD=sos", [], {"VSPLAN_WORKER_CRASH_ON_METHOD": "sos"},
                         self.crash_steps())
-        self.run_server("server --workers 0", ["--workers", "0"], {}, self.no_worker_steps())
+        self.run_server("server --workers 0 --dds-config none", ["--workers", "0", "--dds-config", "none"], {},
+                        self.no_worker_steps())
         self.run_server("server stopped during a POST", [], {}, self.drain_steps())
         self.run_server("server --max-body-bytes 32 MiB --plan-store-size 1",
                         ["--max-body-bytes", str(32 << 20), "--plan-store-size", "1"], {}, self.big_body_steps())
@@ -1167,6 +1289,9 @@ class ContractSuite:
                      "fisheye-rotation-obstacle", "pbvs-wang-known-target"):
             require(name in self.requests, "scenario %s is missing from %s" % (name, self.arguments.scenarios))
 
+
+CONTRACT_DDS_DOMAIN = 60
+ZERO_ID = "0123456789abcdef0123456789abcdef"
 
 PROMETHEUS_SAMPLE = re.compile(
     r'^([a-zA-Z_:][a-zA-Z0-9_:]*)(\{([a-zA-Z_][a-zA-Z0-9_]*="(\\.|[^"\\])*"(,[a-zA-Z_][a-zA-Z0-9_]*="(\\.|[^"\\])*")*,?)?\})?'

@@ -1,0 +1,19 @@
+#pragma once
+// GET /v1/executions/{id}/plot.svg: the plan's picture (api/plot, the image
+// trajectories and the camera path) beside the same picture of what the
+// robot did: the features it measured, by correspondence index, and the
+// camera path dead-reckoned from the twists it reported (execution_manager.h),
+// in the plan's units. One self-contained SVG; the two panels are nested
+// <svg class="planned"> and <svg class="executed"> documents of plan_plot.h.
+//
+// Thread-safety: pure function.
+
+#include <string>
+
+#include "execution_manager.h"
+
+namespace vsplan::service {
+
+std::string RenderExecutionSvg(const ExecutionSnapshot& execution, const ExecutionManager::Trace& trace);
+
+}  // namespace vsplan::service

@@ -1,0 +1,36 @@
+#pragma once
+// The body of POST /v1/plans/{id}/executions and POST /v1/executions
+// (api/openapi.yaml, ExecutionRequest):
+//   {"robot_id": "r1",            required; 1-128 of [A-Za-z0-9_.-]
+//    "rate_hz": 100,              references per second, (0, 10000]
+//    "lambda1": 0.5,              1/s, Shen–Chesi (42), (0, 100]
+//    "lambda2": 2.0,              1/s, Shen–Chesi (43), (0, 100]
+//    "timeout_s": 120,            (0, 86400]
+//    "metres_per_unit": 1.0,      alpha of Shen–Chesi (44) for a plan that is not metric, > 0
+//    "allow_uncertified": false,
+//    "plan": {...}}               POST /v1/executions only: the plan as POST /v1/plans returned it
+// Unknown members are refused, as every decoder of the contract does.
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <variant>
+
+#include "execution_manager.h"
+#include "problem.h"
+
+namespace vsplan::service {
+
+struct ExecutionRequest {
+  ExecutionSettings settings;
+  double metres_per_unit = 1.0;
+  bool allow_uncertified = false;
+  std::shared_ptr<const nlohmann::json> plan;  // inline plan, when `plan_inline`
+};
+
+// The request or the 400 problem naming its field. `plan_inline`: "plan" is
+// required (POST /v1/executions), else it is not a field.
+std::variant<ExecutionRequest, Problem> ParseExecutionRequest(const std::string& body, bool plan_inline);
+
+}  // namespace vsplan::service
