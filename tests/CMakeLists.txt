@@ -32,6 +32,8 @@ add_subdirectory(layering)
 # ROS 2 twist layout seen by a plain DDS subscriber.
 add_subdirectory(robot)
 add_subdirectory(ros2)
+# Executions: vsplan-server streaming to vsplan-robot, end to end and under faults.
+add_subdirectory(executions)
 
 # The API contract: the real vsplan-server against api/openapi.yaml.
 add_subdirectory(contract)

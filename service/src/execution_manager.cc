@@ -345,10 +345,8 @@ void ExecutionManager::TakeFeedback(Clock::time_point now) {
             true);
       continue;
     }
-    if (e.acknowledged && f.seq < e.last_robot_seq) {
-      End(e, ExecutionState::kRobotLost, "the robot restarted (its control step went back)", true);
-      continue;
-    }
+    // Samples of one take need not come in step order: an older one is not news.
+    if (e.acknowledged && f.seq <= e.last_robot_seq) continue;
     if (!e.acknowledged) {
       e.acknowledged = true;
       e.state = ExecutionState::kTracking;

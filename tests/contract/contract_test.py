@@ -1103,6 +1103,8 @@ class ContractSuite:
             return answer
         started = post({"robot_id": "contract-inline", "plan": plan}, 202)
         require(started["plan_id"] == plan_id, "inline plan_id %r, expected the plan's id" % started["plan_id"])
+        busy = post({"robot_id": "contract-inline", "plan": plan}, 409, "robot_busy", "/robot_id")
+        require(busy["execution_id"] == started["id"], "409 names %r" % busy.get("execution_id"))
         self.cancel(server, started["id"])
         uncertified = copy.deepcopy(plan)
         uncertified["certified"] = False
@@ -1223,7 +1225,7 @@ class ContractSuite:
         def no_dds(server):
             body = {"robot_id": "r"}
             self.check(server.request("POST", "/v1/plans/%s/executions" % ZERO_ID, compact(body)), "POST",
-                       "/v1/plans/{id}/executions", 404, "plan_not_found")
+                       "/v1/plans/{id}/executions", 503, "dds_unavailable")
             self.check(server.request("POST", "/v1/executions", compact(dict(body, plan=self.stored_dice()[1]))),
                        "POST", "/v1/executions", 503, "dds_unavailable")
             for method, template in (("GET", "/v1/executions/{id}"), ("POST", "/v1/executions/{id}/cancel"),
