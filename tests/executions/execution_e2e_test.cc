@@ -12,6 +12,7 @@
 #include <signal.h>
 
 #include <cstdio>
+#include <ostream>
 
 #include "execution_test_support.h"
 
@@ -25,6 +26,8 @@ struct Case {
   std::uint32_t domain_id;
   bool inline_plan;  // POST /v1/executions with the plan, else POST /v1/plans/{id}/executions
 };
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.scenario << " in DDS domain " << c.domain_id; }
 
 class PublicScenarioExecution : public ::testing::TestWithParam<Case> {};
 

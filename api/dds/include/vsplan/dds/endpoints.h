@@ -58,7 +58,10 @@ class Reader {
   // leaves its robot_id's feedback instance without writers once the
   // liveliness lease expires). The keys of the samples (data or not) whose
   // instance is no longer alive go to `gone_keys` when given, possibly more
-  // than once.
+  // than once. Use one `max` per reader: a take larger than an earlier one
+  // on the same reader corrupted the heap in the execution fault tests
+  // (Cyclone lends its reader's sample buffer, sized at the first take;
+  // seen with Debian 12's Cyclone, not investigated further).
   DdsResult<std::vector<Message>> Take(std::size_t max = 16, std::vector<std::string>* gone_keys = nullptr);
   // Blocks until a sample is available or timeout_s passed: true when data
   // is there (a waitset on a read condition, no polling).
