@@ -1,5 +1,6 @@
 #include "execution_request.h"
 
+#include <cctype>
 #include <cmath>
 #include <set>
 

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include <climits>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -48,7 +49,11 @@ sigset_t TerminationSignals() {
 std::unique_ptr<ExecutionManager> StartExecutions(const ServerOptions& options, Metrics& metrics) {
   if (options.dds_config == "none") return nullptr;
   vsplan::dds::DomainOptions domain{options.dds_domain, std::nullopt};
-  if (options.dds_config == "loopback") domain.config_xml = vsplan::dds::LoopbackConfigXml();
+  // auto: never discover over a network nobody configured.
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  const bool loopback =
+      options.dds_config == "loopback" || (options.dds_config == "auto" && (uri == nullptr || *uri == '\0'));
+  if (loopback) domain.config_xml = vsplan::dds::LoopbackConfigXml();
   std::string error;
   std::unique_ptr<ExecutionManager> manager = ExecutionManager::Create(domain, metrics, &error);
   if (!manager) std::fprintf(stderr, "vsplan-server: DDS unavailable, executions disabled: %s\n", error.c_str());

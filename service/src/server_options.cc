@@ -10,7 +10,7 @@ namespace vsplan::service {
 const char* const kServerUsage =
     "usage: vsplan-server [--host H] [--port P] [--threads N] [--workers N] [--max-body-bytes B]\n"
     "                     [--plan-store-size N] [--request-timeout-ms MS]\n"
-    "                     [--dds-domain ID] [--dds-config env|loopback|none]\n"
+    "                     [--dds-domain ID] [--dds-config auto|env|loopback|none]\n"
     "Each flag also reads VSPLAN_<FLAG> from the environment (flags win); --port 0 picks a free\n"
     "port. Prints {\"listening\": \"http://HOST:PORT\"} on standard output when ready.\n";
 
@@ -51,7 +51,7 @@ std::map<std::string, Setter> Setters() {
       {"dds-config",
        [](const std::string& text, ServerOptions& o) {
          o.dds_config = text;
-         return text == "env" || text == "loopback" || text == "none";
+         return text == "auto" || text == "env" || text == "loopback" || text == "none";
        }},
       {"request-timeout-ms",
        [](const std::string& text, ServerOptions& o) {

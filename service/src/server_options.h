@@ -8,9 +8,10 @@
 //   --plan-store-size / VSPLAN_PLAN_STORE_SIZE default 1000 plans (least recently used dropped)
 //   --request-timeout-ms / VSPLAN_REQUEST_TIMEOUT_MS  default 10000
 //   --dds-domain / VSPLAN_DDS_DOMAIN           DDS domain id of the executions, default 0
-//   --dds-config / VSPLAN_DDS_CONFIG           env (Cyclone's CYCLONEDDS_URI, production), loopback
-//                                              (127.0.0.1 only, applied in code: tests, demo) or none
-//                                              (no DDS: the execution routes answer 503)
+//   --dds-config / VSPLAN_DDS_CONFIG           auto (default: env when CYCLONEDDS_URI is set, else
+//                                              loopback), env (Cyclone's CYCLONEDDS_URI, production),
+//                                              loopback (127.0.0.1 only, applied in code: tests, demo)
+//                                              or none (no DDS: the execution routes answer 503)
 
 #include <cstddef>
 #include <cstdint>
@@ -28,7 +29,7 @@ struct ServerOptions {
   std::size_t plan_store_size = 1000;
   double request_timeout_ms = 10000.0;
   std::uint32_t dds_domain = 0;
-  std::string dds_config = "env";
+  std::string dds_config = "auto";
 };
 
 struct ParsedOptions {
