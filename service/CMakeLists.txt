@@ -26,9 +26,13 @@ add_library(vsplan_service STATIC
   src/lane.cc
   src/access_control.cc
   src/http_service.cc
+  src/execution_manager.cc
+  src/execution_request.cc
+  src/execution_routes.cc
+  src/execution_plot.cc
 )
 target_include_directories(vsplan_service PUBLIC src)
-target_link_libraries(vsplan_service PUBLIC vsplan::api vsplan::plot vsplan::core PkgConfig::HTTPLIB Threads::Threads
+target_link_libraries(vsplan_service PUBLIC vsplan::api vsplan::plot vsplan::dds vsplan::core PkgConfig::HTTPLIB Threads::Threads
   nlohmann_json::nlohmann_json PRIVATE vsplan_warnings)
 add_executable(vsplan-server src/main.cc)
 target_link_libraries(vsplan-server PRIVATE vsplan_service vsplan_warnings)

@@ -63,6 +63,7 @@ std::string Quoted(std::string_view text) {
 
 // Route templates for metrics and logs.
 std::string RouteOf(const std::string& path) {
+  if (std::string route = ExecutionRoutes::RouteOf(path); !route.empty()) return route;
   static const std::regex plan(std::string("^/v1/plans/") + kPlanIdPattern + "$");
   static const std::regex plot(std::string("^/v1/plans/[^/]+/plot\\.svg$"));
   static const std::regex any_plan("^/v1/plans/[^/]+$");
@@ -76,7 +77,9 @@ std::string RouteOf(const std::string& path) {
 // The methods a path has ("" for a path with no route).
 std::string AllowedMethods(const std::string& path) {
   const std::string route = RouteOf(path);
-  if (route == "/v1/plans") return "POST";
+  if (route == "/v1/plans" || route == "/v1/plans/{id}/executions" || route == "/v1/executions" ||
+      route == "/v1/executions/{id}/cancel")
+    return "POST";
   return route == "other" ? "" : "GET";
 }
 
@@ -184,12 +187,13 @@ class PendingPlan {
 }  // namespace
 
 HttpService::HttpService(const ServerOptions& options, WorkerPool& pool, PlanStore& store, Metrics& metrics,
-                         const FrontCounters* front)
+                         const FrontCounters* front, ExecutionRoutes* executions)
     : options_(options),
       pool_(pool),
       store_(store),
       metrics_(metrics),
       front_(front),
+      executions_(executions),
       access_(AccessOptions{options.api_token, options.rate_limit_rps, options.rate_limit_burst}) {
   RegisterRoutes();
 }
@@ -250,8 +254,10 @@ void HttpService::RegisterRoutes() {
   server.Get("/readyz", [this](const auto& q, auto& r) { GetReady(q, r); });
   server.Get("/metrics", [this](const auto& q, auto& r) { GetMetrics(q, r); });
   server.Get("/openapi.yaml", [](const auto&, auto& r) { r.set_content(kOpenApiYaml, "application/yaml"); });
+  if (executions_ != nullptr) executions_->Register(server, &Fail);
   for (const char* path : {"/v1/plans", "/v1/plans/([^/]+)", "/v1/plans/([^/]+)/plot\\.svg", "/healthz", "/readyz",
-                           "/metrics", "/openapi.yaml"})
+                           "/metrics", "/openapi.yaml", "/v1/plans/([^/]+)/executions", "/v1/executions",
+                           "/v1/executions/([^/]+)/cancel", "/v1/executions/([^/]+)", "/v1/executions/([^/]+)/plot\\.svg"})
     AddMethodNotAllowed(server, path);
   server.set_error_handler([](const httplib::Request& request, httplib::Response& response) {
     if (!response.body.empty()) return;
@@ -443,6 +449,7 @@ void HttpService::GetMetrics(const httplib::Request&, httplib::Response& respons
     gauges.connections_refused = front_->refused;
     gauges.connections_evicted = front_->evicted;
   }
+  gauges.active_executions = executions_ ? executions_->active() : 0;
   response.set_content(metrics_.Render(gauges), "text/plain; version=0.0.4");
 }
 

@@ -10,9 +10,14 @@
 #include <atomic>
 #include <string>
 
+// execution_routes.h (Eigen) before httplib_adapter.h (httplib.h, whose
+// <resolv.h> defines a _res macro that breaks Eigen's product kernels).
+#include "execution_routes.h"
+// clang-format off
 #include "access_control.h"
 #include "http_front.h"
 #include "httplib_adapter.h"
+// clang-format on
 #include "metrics.h"
 #include "plan_store.h"
 #include "server_options.h"
@@ -22,9 +27,10 @@ namespace vsplan::service {
 
 class HttpService {
  public:
-  // `front` gives the connection gauges of /metrics (nullptr: none).
+  // `front` gives the connection gauges of /metrics (nullptr: none);
+  // `executions` the execution routes (nullptr: none).
   HttpService(const ServerOptions& options, WorkerPool& pool, PlanStore& store, Metrics& metrics,
-              const FrontCounters* front);
+              const FrontCounters* front, ExecutionRoutes* executions = nullptr);
 
   // The whole response to a complete request; called on a lane thread.
   std::string Respond(const FramedRequest& request);
@@ -52,6 +58,7 @@ class HttpService {
   PlanStore& store_;
   Metrics& metrics_;
   const FrontCounters* front_;
+  ExecutionRoutes* executions_;
   AccessControl access_;
   // Plan requests in the pool now (planning or waiting for a worker).
   std::atomic<int> plans_pending_{0};

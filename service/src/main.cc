@@ -7,16 +7,23 @@
 // `vsplan-server --worker-fd=N [--worker-memory-bytes=B]` it is a planning
 // worker (planning_worker.h), which the server starts itself.
 
+// Eigen (through execution_manager.h) before httplib.h (through
+// http_service.h), whose <resolv.h> defines a _res macro that breaks Eigen's
+// product kernels.
+#include "execution_manager.h"
+// clang-format off
 #include <signal.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <climits>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <optional>
 #include <string>
 #include <thread>
+// clang-format on
 
 #include "http_front.h"
 #include "http_service.h"
@@ -77,6 +84,24 @@ FrontOptions FrontOptionsOf(const ServerOptions& options) {
   return front;
 }
 
+// The DDS side of the executions (null with --dds-config none, or when DDS
+// cannot start: the server still plans, the execution routes answer 503).
+// Created after the planning workers are spawned, and workers are spawned
+// (posix_spawn, a fresh image), never forked from a process with DDS threads.
+std::unique_ptr<ExecutionManager> StartExecutions(const ServerOptions& options, Metrics& metrics) {
+  if (options.dds_config == "none") return nullptr;
+  vsplan::dds::DomainOptions domain{options.dds_domain, std::nullopt};
+  // auto: never discover over a network nobody configured.
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  const bool loopback =
+      options.dds_config == "loopback" || (options.dds_config == "auto" && (uri == nullptr || *uri == '\0'));
+  if (loopback) domain.config_xml = vsplan::dds::LoopbackConfigXml();
+  std::string error;
+  std::unique_ptr<ExecutionManager> manager = ExecutionManager::Create(domain, metrics, &error);
+  if (!manager) std::fprintf(stderr, "vsplan-server: DDS unavailable, executions disabled: %s\n", error.c_str());
+  return manager;
+}
+
 int Serve(const ServerOptions& options) {
   ::signal(SIGPIPE, SIG_IGN);
   // Every thread inherits the blocked set; one thread takes the signals.
@@ -86,6 +111,8 @@ int Serve(const ServerOptions& options) {
   WorkerPool pool(SelfExecutable(), options.workers, options.worker_memory_bytes);
   PlanStore store(options.plan_store_size, options.plan_store_bytes);
   Metrics metrics;
+  std::unique_ptr<ExecutionManager> executions = StartExecutions(options, metrics);
+  ExecutionRoutes execution_routes(store, executions.get());
   Lane operations_lane(kOperationsThreads);
   Lane request_lane(options.threads);
   std::optional<HttpService> service;
@@ -97,7 +124,7 @@ int Serve(const ServerOptions& options) {
             [&service, request = std::move(request), done = std::move(done)] { done(service->Respond(request)); });
       },
       [&](const Refusal& refusal) { return service->Refuse(refusal); });
-  service.emplace(options, pool, store, metrics, &front.counters());
+  service.emplace(options, pool, store, metrics, &front.counters(), &execution_routes);
   const int port = front.Listen(options.host, options.port);
   if (port <= 0) {
     std::fprintf(stderr, "vsplan-server: cannot listen on %s:%d: %s\n", options.host.c_str(), options.port,
@@ -116,7 +143,9 @@ int Serve(const ServerOptions& options) {
   ::kill(::getpid(), SIGTERM);  // wakes the stopper if serving ended otherwise
   stopper.join();
   // Requests the drain deadline cut off wake from their workers' sockets
-  // closing; the lanes then finish (their answers go nowhere).
+  // closing; the lanes then finish (their answers go nowhere). Every robot
+  // still tracking gets an ABORT.
+  if (executions) executions->Shutdown();
   pool.Shutdown();
   request_lane.Shutdown();
   operations_lane.Shutdown();

@@ -116,6 +116,15 @@ std::vector<Flag> Flags() {
                   0, 1e9),
       DecimalFlag("rate-limit-burst", "requests a client may send at once under the rate limit", &O::rate_limit_burst,
                   1, 1e9),
+      IntegerFlag("dds-domain", "DDS domain id of the executions", &O::dds_domain, 0, 232),
+      {"dds-config",
+       "auto (env when CYCLONEDDS_URI is set, else loopback), env (Cyclone's CYCLONEDDS_URI), loopback "
+       "(127.0.0.1 only, applied in code) or none (no DDS: the execution routes answer 503)",
+       [](const std::string& text, O& o) {
+         o.dds_config = text;
+         return text == "auto" || text == "env" || text == "loopback" || text == "none";
+       },
+       [](const O& o) { return o.dds_config; }},
   };
 }
 

@@ -6,6 +6,7 @@
 // the command line, which other users can read).
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -39,6 +40,8 @@ struct ServerOptions {
   std::string api_token;  // "" = no authentication
   double rate_limit_rps = 0.0;
   double rate_limit_burst = 10.0;
+  std::uint32_t dds_domain = 0;
+  std::string dds_config = "auto";
 };
 
 struct ParsedOptions {
