@@ -46,6 +46,9 @@ RUN dpkg-query -W -f='${Package}\n' | sort > /tmp/base-packages.txt \
     && useradd --system --uid 10001 --no-create-home --shell /usr/sbin/nologin vsplan
 COPY api/openapi.yaml /usr/share/vsplan/openapi.yaml
 COPY deploy/cyclonedds-loopback.xml /etc/vsplan/cyclonedds.xml
+# The public scenarios (28 KB), for `vsplan-robot --sim` and `vsplan synth`
+# in a demo cell (deploy/compose.yaml).
+COPY tests/data/scenarios/ /usr/share/vsplan/scenarios/
 ENV VSPLAN_HOST=0.0.0.0 \
     VSPLAN_PORT=8080 \
     CYCLONEDDS_URI=file:///etc/vsplan/cyclonedds.xml

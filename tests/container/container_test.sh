@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Builds the vsplan image (deploy/Dockerfile) with rootful Podman and runs it
 # for real: the server container on loopback, a public scenario posted and
-# certified, SIGTERM, a clean exit. Prints the runtime image size (target
-# < 250 MB) and the start-to-ready time.
+# certified, SIGTERM, a clean exit; then the cell of deploy/compose.yaml (the
+# server and a simulated robot in two containers, DDS unicast between them
+# on a container network) with podman-compose: a plan executed on the robot
+# to convergence. Prints the runtime image size (target < 250 MB), the
+# start-to-ready time and the execution's outcome.
 #
 #   tests/container/container_test.sh REPO_ROOT VSPLAN_CLI [WORK_DIR]
 #
@@ -10,7 +13,9 @@
 # limits; overlay storage under WORK_DIR through CONTAINERS_CONF and
 # CONTAINERS_STORAGE_CONF; no registry, so the base image is made by
 # debootstrap from the configured Debian mirror and imported under the name
-# the FROM line uses; host networking). WORK_DIR (default
+# the FROM line uses; host networking for the build and the server alone;
+# netavark with aardvark-dns for the compose network, whose containers find
+# each other by service name). WORK_DIR (default
 # /var/tmp/vsplan-container) keeps the base rootfs and the layer cache
 # between runs; it must lie outside the repository.
 set -euo pipefail
@@ -27,12 +32,16 @@ setup_podman() {
   if ! command -v podman >/dev/null || ! command -v runc >/dev/null || ! command -v debootstrap >/dev/null; then
     DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends podman runc debootstrap >/dev/null
   fi
+  if ! command -v podman-compose >/dev/null || [[ ! -x /usr/lib/podman/aardvark-dns ]]; then
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+      podman-compose netavark aardvark-dns >/dev/null
+  fi
   mkdir -p "$work"
   printf '[storage]\ndriver = "overlay"\nrunroot = "%s/run"\ngraphroot = "%s/storage"\n' "$work" "$work" \
     > "$work/storage.conf"
   local nofile
   nofile=$(ulimit -Hn)
-  printf '[containers]\ndefault_ulimits = ["nofile=%s:%s", "nproc=32768:32768"]\n[engine]\nruntime = "runc"\n' \
+  printf '[containers]\ndefault_ulimits = ["nofile=%s:%s", "nproc=32768:32768"]\n[engine]\nruntime = "runc"\n[network]\nnetwork_backend = "netavark"\n' \
     "$nofile" "$nofile" > "$work/containers.conf"
   export CONTAINERS_STORAGE_CONF=$work/storage.conf CONTAINERS_CONF=$work/containers.conf
 }
@@ -120,8 +129,54 @@ PY
   log "SIGTERM: exit status 0"
 }
 
+# The compose cell: POST a plan to the published port, run it on the robot
+# container (robot_id sim-robot) through POST /v1/executions with the plan
+# inline, and wait for the robot to report convergence.
+run_compose_cell() {
+  local port
+  compose=(podman-compose -p "vsplan-test-$$" -f "$root/deploy/compose.yaml")
+  port=$(free_port)
+  export VSPLAN_IMAGE=$image VSPLAN_PORT=$port
+  trap '"${compose[@]}" down -t 5 >/dev/null 2>&1 || true' EXIT
+  "${compose[@]}" up -d > "$work/compose.log" 2>&1 || { tail -20 "$work/compose.log"; fail "compose up"; }
+  local url=http://127.0.0.1:$port ready=""
+  for _ in $(seq 1 300); do
+    if curl -fsS "$url/readyz" >/dev/null 2>&1; then ready=yes; break; fi
+    sleep 0.05
+  done
+  [[ -n $ready ]] || { "${compose[@]}" logs 2>&1 | tail -20; fail "compose server not ready within 15 s"; }
+  local status
+  status=$(curl -sS -o "$work/plan.json" -w '%{http_code}' -H 'Content-Type: application/json' \
+    --data-binary @"$work/request.json" "$url/v1/plans")
+  [[ $status == 201 ]] || fail "compose: POST /v1/plans answered $status"
+  { printf '{"robot_id":"sim-robot","plan":'; cat "$work/plan.json"; printf '}'; } > "$work/execution-request.json"
+  status=$(curl -sS -o "$work/execution.json" -w '%{http_code}' -H 'Content-Type: application/json' \
+    --data-binary @"$work/execution-request.json" "$url/v1/executions")
+  [[ $status == 202 ]] || { cat "$work/execution.json"; fail "compose: POST /v1/executions answered $status"; }
+  local id state=pending
+  id=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["id"])' "$work/execution.json")
+  for _ in $(seq 1 600); do
+    curl -fsS -o "$work/execution.json" "$url/v1/executions/$id" || fail "compose: GET /v1/executions/$id"
+    state=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["state"])' "$work/execution.json")
+    [[ $state == pending || $state == tracking ]] || break
+    sleep 0.2
+  done
+  [[ $state == converged ]] || { cat "$work/execution.json"; "${compose[@]}" logs 2>&1 | tail -30; \
+    fail "compose: the execution ended $state"; }
+  log "compose cell: execution on the robot container converged: $(python3 - "$work/execution.json" <<'PY'
+import json, sys
+e = json.load(open(sys.argv[1]))
+print(f"final feature error {e.get('feature_error_rms_px')} px, {e.get('visible_features')} features visible")
+PY
+)"
+  "${compose[@]}" down -t 10 >/dev/null 2>&1 || fail "compose down"
+  trap - EXIT
+}
+
 setup_podman
 import_base_image
 build_image
 run_and_check
+"$cli" synth "$root/tests/data/scenarios/pinhole-dice-obstacle.json" > "$work/request.json"
+run_compose_cell
 log "PASS"
