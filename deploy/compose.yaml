@@ -18,7 +18,9 @@
 # The robot simulates the scenario's true camera; the request must be rendered
 # from the same scenario file (the scenarios ship in the image under
 # /usr/share/vsplan/scenarios). The server's port is published on the host's
-# loopback only; put a TLS proxy in front of it for anything else.
+# loopback only; put a TLS proxy in front of it for anything else. Descriptor
+# and process limits are the engine's (Podman: containers.conf
+# default_ulimits): a compose file cannot know the host's hard limits.
 name: vsplan
 services:
   server:
@@ -32,9 +34,6 @@ services:
     volumes:
       - ./cyclonedds-compose.xml:/etc/vsplan/cyclonedds-compose.xml:ro,Z
     networks: [cell]
-    ulimits:
-      nofile: {soft: 65536, hard: 65536}
-      nproc: 4096
     read_only: true
     tmpfs: [/tmp]
     stop_signal: SIGTERM
@@ -56,9 +55,6 @@ services:
     volumes:
       - ./cyclonedds-compose.xml:/etc/vsplan/cyclonedds-compose.xml:ro,Z
     networks: [cell]
-    ulimits:
-      nofile: {soft: 65536, hard: 65536}
-      nproc: 4096
     read_only: true
     tmpfs: [/tmp]
     healthcheck:

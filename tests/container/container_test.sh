@@ -127,6 +127,8 @@ PY
   code=$(podman wait "$container")
   [[ $code == 0 ]] || { podman logs "$container" | tail -20; fail "exit status $code after SIGTERM"; }
   log "SIGTERM: exit status 0"
+  podman rm -f "$container" >/dev/null
+  trap - EXIT
 }
 
 # The compose cell: POST a plan to the published port, run it on the robot
@@ -137,7 +139,7 @@ run_compose_cell() {
   compose=(podman-compose -p "vsplan-test-$$" -f "$root/deploy/compose.yaml")
   port=$(free_port)
   export VSPLAN_IMAGE=$image VSPLAN_PORT=$port
-  trap '"${compose[@]}" down -t 5 >/dev/null 2>&1 || true' EXIT
+  trap '"${compose[@]}" down -t 5 >/dev/null 2>&1 || true; podman network rm -f "vsplan-test-$$_cell" >/dev/null 2>&1 || true' EXIT
   "${compose[@]}" up -d > "$work/compose.log" 2>&1 || { tail -20 "$work/compose.log"; fail "compose up"; }
   local url=http://127.0.0.1:$port ready=""
   for _ in $(seq 1 300); do
@@ -170,12 +172,17 @@ print(f"final feature error {e.get('feature_error_rms_px')} px, {e.get('visible_
 PY
 )"
   "${compose[@]}" down -t 10 >/dev/null 2>&1 || fail "compose down"
+  podman network rm -f "vsplan-test-$$_cell" >/dev/null 2>&1 || true
   trap - EXIT
 }
 
 setup_podman
-import_base_image
-build_image
+if [[ ${VSPLAN_CONTAINER_REUSE_IMAGE:-0} == 1 ]] && podman image exists "$image"; then
+  log "reusing the image $image (VSPLAN_CONTAINER_REUSE_IMAGE=1)"
+else
+  import_base_image
+  build_image
+fi
 run_and_check
 "$cli" synth "$root/tests/data/scenarios/pinhole-dice-obstacle.json" > "$work/request.json"
 run_compose_cell
