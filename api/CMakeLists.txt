@@ -12,6 +12,7 @@ add_library(vsplan_api
   src/plan_conversion.cc
   src/plan_codec.cc
   src/tracked_plan_codec.cc
+  src/flag_argument.cc
 )
 add_library(vsplan::api ALIAS vsplan_api)
 target_include_directories(vsplan_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

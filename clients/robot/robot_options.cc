@@ -4,6 +4,9 @@
 #include <cstdlib>
 #include <functional>
 #include <map>
+#include <variant>
+
+#include "vsplan/api/flag_argument.h"
 
 namespace vsplan::robot {
 
@@ -191,18 +194,13 @@ ParsedRobotOptions ParseRobotOptions(int argc, char** argv) {
       options.*(s->second) = true;
       continue;
     }
-    std::string value;
-    if (const size_t equals = argument.find('='); equals != std::string::npos) {
-      value = argument.substr(equals + 1);
-      argument = argument.substr(0, equals);
-    } else if (i + 1 < argc) {
-      value = argv[++i];
-    } else {
-      return {std::nullopt, argument + " needs a value"};
-    }
-    const auto setter = setters.find(argument.substr(2));
-    if (setter == setters.end()) return {std::nullopt, "unknown flag " + argument};
-    if (!setter->second(value, options)) return {std::nullopt, "invalid value for " + argument + ": " + value};
+    const auto read = api::ReadFlagArgument(argc, argv, &i);
+    if (const auto* problem = std::get_if<std::string>(&read)) return {std::nullopt, *problem};
+    const api::FlagArgument& given = std::get<api::FlagArgument>(read);
+    const auto setter = setters.find(given.name);
+    if (setter == setters.end()) return {std::nullopt, "unknown flag " + given.flag};
+    if (!setter->second(given.value, options))
+      return {std::nullopt, "invalid value for " + given.flag + ": " + given.value};
   }
   if (options.sim_path.empty()) return {std::nullopt, "--sim SCENARIO.json is required (the simulator is the robot)"};
   return {options, ""};

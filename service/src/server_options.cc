@@ -7,7 +7,10 @@
 #include <functional>
 #include <sstream>
 #include <thread>
+#include <variant>
 #include <vector>
+
+#include "vsplan/api/flag_argument.h"
 
 namespace vsplan::service {
 
@@ -166,20 +169,13 @@ ParsedOptions ParseServerOptions(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::string argument = argv[i];
     if (argument == "--help" || argument == "-h") return {std::nullopt, "", true};
-    std::string value;
-    if (const size_t equals = argument.find('='); equals != std::string::npos) {
-      value = argument.substr(equals + 1);
-      argument = argument.substr(0, equals);
-    } else if (i + 1 < argc) {
-      value = argv[++i];
-    } else {
-      return {std::nullopt, argument + " needs a value"};
-    }
-    if (argument.rfind("--", 0) != 0) return {std::nullopt, "unexpected argument " + argument};
-    const auto flag =
-        std::find_if(flags.begin(), flags.end(), [&](const Flag& f) { return f.name == argument.substr(2); });
-    if (flag == flags.end()) return {std::nullopt, "unknown flag " + argument};
-    if (!flag->set(value, options)) return {std::nullopt, "invalid value for " + argument + ": " + value};
+    const auto read = api::ReadFlagArgument(argc, argv, &i);
+    if (const auto* problem = std::get_if<std::string>(&read)) return {std::nullopt, *problem};
+    const api::FlagArgument& given = std::get<api::FlagArgument>(read);
+    const auto flag = std::find_if(flags.begin(), flags.end(), [&](const Flag& f) { return f.name == given.name; });
+    if (flag == flags.end()) return {std::nullopt, "unknown flag " + given.flag};
+    if (!flag->set(given.value, options))
+      return {std::nullopt, "invalid value for " + given.flag + ": " + given.value};
   }
   return {options, ""};
 }
