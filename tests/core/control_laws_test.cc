@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
 #include "vsplan/core/control/camera_twist.h"
 #include "vsplan/core/control/interaction_matrix.h"
+#include "vsplan/core/geometry/rotation.h"
 #include "vsplan/core/sim/eye_in_hand_simulator.h"
 
 namespace vsplan {
@@ -140,6 +143,57 @@ TEST(ControlLawsTest, ZeroErrorAndNoFeedForwardGiveZeroTwist) {
   std::mt19937_64 rng(15);
   const Features f = RandomFeatures(rng, 4);
   EXPECT_TRUE(IbvsTwist(f.points, f.points, f.depths, 0.5).IsZero());
+}
+
+// Two poses in the initial frame, neither at the origin, the rotation between
+// them 57 degrees about an oblique axis.
+MotionPose PbvsDesired() {
+  return MotionPose{ExpSO3(Eigen::Vector3d(0.35, 0.0, 0.0)), Eigen::Vector3d(0.3, -0.1, 0.5)};
+}
+MotionPose PbvsCurrent() {
+  const MotionPose desired = PbvsDesired();
+  return MotionPose{desired.R_initial_camera * ExpSO3(Eigen::Vector3d(0.2, -0.5, 0.8)),
+                    Eigen::Vector3d(-0.2, 0.4, 0.1)};
+}
+
+TEST(ControlLawsTest, PbvsIsTheClosedFormOfTheStraightLineChoice) {
+  const MotionPose desired = PbvsDesired(), current = PbvsCurrent();
+  const double lambda = 2.0, metres_per_unit = 0.5;
+  const CameraTwist twist = PbvsTwist(current, desired, metres_per_unit, lambda);
+  // omega = -lambda theta u, theta u the rotation vector built in above.
+  EXPECT_LT((twist.angular_camera_radps - (-lambda) * Eigen::Vector3d(0.2, -0.5, 0.8)).norm(), 1e-12);
+  // The centre's velocity in the desired frame is -lambda t_desired_current.
+  const Eigen::Matrix3d R_desired_current = desired.R_initial_camera.transpose() * current.R_initial_camera;
+  const Eigen::Vector3d t_desired_current =
+      desired.R_initial_camera.transpose() * (current.t_initial_camera - desired.t_initial_camera);
+  EXPECT_LT((R_desired_current * twist.linear_camera_mps - (-lambda * metres_per_unit) * t_desired_current).norm(),
+            1e-12);
+  EXPECT_TRUE(PbvsTwist(desired, desired, metres_per_unit, lambda).IsZero());
+}
+
+TEST(ControlLawsTest, PbvsMovesTheCentreOnAStraightLineWithExponentialDecrease) {
+  const MotionPose desired = PbvsDesired();
+  MotionPose pose = PbvsCurrent();
+  const double lambda = 2.0, dt = 1e-3;
+  const int steps = 1000;
+  const Eigen::Vector3d start = pose.t_initial_camera, goal = desired.t_initial_camera;
+  const Eigen::Vector3d direction = (goal - start).normalized();
+  const double theta0 = Eigen::Vector3d(0.2, -0.5, 0.8).norm(), distance0 = (goal - start).norm();
+  double max_off_line = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    pose = MoveByTwist(pose, PbvsTwist(pose, desired, 1.0, lambda), dt);
+    const Eigen::Vector3d offset = pose.t_initial_camera - start;
+    max_off_line = std::max(max_off_line, (offset - offset.dot(direction) * direction).norm());
+  }
+  // The rotation keeps its axis: theta_k = theta0 (1 - lambda dt)^k exactly,
+  // within 0.2 % of the continuous theta0 e^(-lambda t) at t = 1 s.
+  const double theta = LogSO3(desired.R_initial_camera.transpose() * pose.R_initial_camera).norm();
+  EXPECT_NEAR(theta, theta0 * std::pow(1.0 - lambda * dt, steps), 1e-9);
+  EXPECT_NEAR(theta, theta0 * std::exp(-lambda * steps * dt), 3e-3 * theta0 * std::exp(-lambda * steps * dt));
+  // The centre: the same decay to first order in dt, on the straight line.
+  const double distance = (pose.t_initial_camera - goal).norm();
+  EXPECT_NEAR(distance, distance0 * std::exp(-lambda * steps * dt), 5e-3 * distance0 * std::exp(-2.0));
+  EXPECT_LT(max_off_line, 1e-3 * distance0);
 }
 
 TEST(TwistSaturationTest, ScalesBothPartsByOneFactor) {

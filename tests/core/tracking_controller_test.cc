@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -79,6 +80,33 @@ TEST(TrackingControllerTest, IbvsGoesStraightToTheDesiredFeatures) {
   const LoopResult run = RunLoop(plan, options, 3000);
   EXPECT_EQ(run.state, RobotState::kConverged);
   EXPECT_LT((run.final_pose.t_initial_camera - plan.scene.t_initial_desired).norm(), 1e-3);
+}
+
+TEST(TrackingControllerTest, PbvsGoesStraightToThePlansEndPose) {
+  ControllerOptions options;
+  options.law = ControlLaw::kPbvs;
+  const TrackedPlan plan = BentPathPlan(PinholeCamera());
+  EyeInHandSimulator sim(plan.scene.camera.intrinsics(), plan.scene.points_initial, PixelNoise{});
+  TrackingController controller(plan, options);
+  const Eigen::Vector3d start = sim.pose().t_initial_camera, goal = plan.scene.t_initial_desired;
+  const Eigen::Vector3d direction = (goal - start).normalized();
+  double max_off_line = 0.0;
+  RobotState state = RobotState::kIdle;
+  int current_view_steps = 0, steps = 0;
+  for (; steps < 3000 && !IsFinalState(state); ++steps) {
+    const ControlStep step = controller.Step(sim.Observe().pixels, Clock(steps, 1.0, 3.0));
+    state = step.state;
+    if (step.depth_source == DepthSource::kCurrentView) ++current_view_steps;
+    sim.Apply(step.twist, kPeriodS);
+    const Eigen::Vector3d offset = sim.pose().t_initial_camera - start;
+    max_off_line = std::max(max_off_line, (offset - offset.dot(direction) * direction).norm());
+  }
+  EXPECT_EQ(state, RobotState::kConverged);
+  EXPECT_EQ(current_view_steps, steps);  // the current pose is refined from the view
+  EXPECT_LT((sim.pose().t_initial_camera - goal).norm(), 1e-3);
+  EXPECT_LT(RotationErrorDeg(sim.pose().R_initial_camera, plan.scene.R_initial_desired), 0.05);
+  // The camera centre stays on the straight line to the end pose.
+  EXPECT_LT(max_off_line, 1e-3 * (goal - start).norm());
 }
 
 std::vector<std::optional<Eigen::Vector2d>> InitialView(const TrackedPlan& plan) {

@@ -4,6 +4,7 @@
 
 #include "vsplan/core/base/result.h"
 #include "vsplan/core/control/interaction_matrix.h"
+#include "vsplan/core/geometry/rotation.h"
 
 namespace vsplan {
 
@@ -47,6 +48,14 @@ CameraTwist TrackingTwist(std::span<const Eigen::Vector2d> current, std::span<co
   return ApplyPseudoInverse(current, depths, dofs, [&](std::size_t j) -> Eigen::Vector2d {
     return -lambda2 * (current[j] - planned[j]) + path_rate_per_s * planned_derivative_dw[j];
   });
+}
+
+CameraTwist PbvsTwist(const MotionPose& current, const MotionPose& desired, double metres_per_unit, double lambda) {
+  VSPLAN_CHECK(lambda >= 0.0 && metres_per_unit > 0.0);
+  const Eigen::Matrix3d R_desired_current = desired.R_initial_camera.transpose() * current.R_initial_camera;
+  const Eigen::Vector3d centre_offset_initial = current.t_initial_camera - desired.t_initial_camera;
+  return CameraTwist{-lambda * metres_per_unit * (current.R_initial_camera.transpose() * centre_offset_initial),
+                     -lambda * LogSO3(R_desired_current)};
 }
 
 }  // namespace vsplan

@@ -31,11 +31,22 @@ std::string_view RobotStateName(RobotState state) {
 
 bool IsFinalState(RobotState state) { return state != RobotState::kIdle && state != RobotState::kTracking; }
 
-std::string_view ControlLawName(ControlLaw law) { return law == ControlLaw::kIbvs ? "ibvs" : "tracking"; }
+std::string_view ControlLawName(ControlLaw law) {
+  switch (law) {
+    case ControlLaw::kTracking:
+      return "tracking";
+    case ControlLaw::kIbvs:
+      return "ibvs";
+    case ControlLaw::kPbvs:
+      return "pbvs";
+  }
+  return "unknown";
+}
 
 std::optional<ControlLaw> ParseControlLaw(std::string_view name) {
   if (name == "tracking") return ControlLaw::kTracking;
   if (name == "ibvs") return ControlLaw::kIbvs;
+  if (name == "pbvs") return ControlLaw::kPbvs;
   return std::nullopt;
 }
 
@@ -186,7 +197,7 @@ ControlStep TrackingController::Step(std::span<const std::optional<Eigen::Vector
   if (state_ == RobotState::kIdle && reference) state_ = RobotState::kTracking;
 
   ControlStep step;
-  const bool to_desired = options_.law == ControlLaw::kIbvs || (reference && reference->final);
+  const bool to_desired = options_.law != ControlLaw::kTracking || (reference && reference->final);
   step.w = to_desired ? 1.0 : (reference ? std::clamp(reference->w, 0.0, 1.0) : planned_.w);
   step.t_s = reference ? reference->t_s : 0.0;
   const PlannedFeatures* planned = &desired_;
@@ -206,7 +217,9 @@ ControlStep TrackingController::Step(std::span<const std::optional<Eigen::Vector
   EstimateDepths(*planned, &step);
   const TwistDofs dofs = Dofs();
   CameraTwist twist;
-  if (to_desired) {
+  if (options_.law == ControlLaw::kPbvs) {
+    twist = PbvsTwist(pose_estimate_, desired_.pose, plan_.metres_per_unit, reference->lambda2_per_s);
+  } else if (to_desired) {
     twist = IbvsTwist(usable_.current, usable_.planned, usable_.depths, reference->lambda2_per_s, dofs);
   } else {
     twist = TrackingTwist(usable_.current, usable_.planned, usable_.derivative, usable_.depths,

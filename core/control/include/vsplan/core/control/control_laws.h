@@ -5,6 +5,7 @@
 // (ViSP's vpServo::CURRENT), and return the camera twist before saturation
 // (camera_twist.h). Features are passed as parallel spans: the visible
 // features s, the targets they are regulated to, and their depths.
+// And the classic position-based law (PBVS) on two camera poses.
 //
 // Thread-safety: pure functions.
 
@@ -12,6 +13,7 @@
 #include <span>
 
 #include "vsplan/core/control/camera_twist.h"
+#include "vsplan/core/path/sampled_motion.h"
 
 namespace vsplan {
 
@@ -37,6 +39,22 @@ CameraTwist IbvsTwist(std::span<const Eigen::Vector2d> current, std::span<const 
 CameraTwist TrackingTwist(std::span<const Eigen::Vector2d> current, std::span<const Eigen::Vector2d> planned,
                           std::span<const Eigen::Vector2d> planned_derivative_dw, std::span<const double> depths,
                           double path_rate_per_s, double lambda2, TwistDofs dofs = TwistDofs::kFull);
+
+// Classic PBVS (Chaumette & Hutchinson 2006, §IV-A, the choice
+// s = (t_desired_current, theta u), s* = 0, whose camera centre moves on a
+// straight line). With both poses in the initial frame i (T_i_current,
+// T_i_desired; translations in plan units):
+//   R_desired_current = R_i_desired^T R_i_current,
+//   t_desired_current = R_i_desired^T (t_i_current - t_i_desired)  (the current
+//                       centre in the desired frame),
+//   v_c = -lambda R_desired_current^T t_desired_current
+//       = -lambda R_i_current^T (t_i_current - t_i_desired)  (camera frame),
+//   omega_c = -lambda theta u  (theta u of R_desired_current).
+// Then d/dt t_desired_current = R_desired_current v_c = -lambda
+// t_desired_current: the centre goes straight to the desired one and both
+// errors decrease as e^(-lambda t). The linear part is scaled to metres by
+// metres_per_unit. Preconditions (checked): lambda >= 0, metres_per_unit > 0.
+CameraTwist PbvsTwist(const MotionPose& current, const MotionPose& desired, double metres_per_unit, double lambda);
 
 // dw/dt = lambda1 e^(-lambda1 t) = lambda1 (1 - w) under Shen–Chesi (42),
 // written with w so that it stays consistent with a w that was sent (1/s).

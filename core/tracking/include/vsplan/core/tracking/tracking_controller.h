@@ -38,7 +38,14 @@
 //             lambda1 (1 - w) ds_p/dw (dw/dt of (42)); on the final reference
 //             w = 1 and no feed-forward;
 //   ibvs      the classic law -lambda2 L^+ (s - s_p(1)), straight to the
-//             desired features whatever w says.
+//             desired features whatever w says;
+//   pbvs      classic PBVS (PbvsTwist, gain lambda2) from the current pose
+//             to the plan's end pose, whatever w says: the current pose is
+//             the one refined from the current view on the plan's structure
+//             (Depths below), the desired one the planned pose at w = 1, so
+//             the camera centre goes straight to the end of the plan. When
+//             the refinement fails the planned pose stands in for the current
+//             one and PBVS commands nothing that step.
 // On a pure-rotation plan (structure known only as bearings, no depth) the
 // tracking law commands the rotation alone (control_laws.h, TwistDofs);
 // classic IBVS keeps all six components, at depths of metres_per_unit along
@@ -75,8 +82,8 @@ enum class RobotState { kIdle, kTracking, kConverged, kAborted, kWatchdog, kLost
 std::string_view RobotStateName(RobotState state);
 bool IsFinalState(RobotState state);
 
-enum class ControlLaw { kTracking, kIbvs };
-std::string_view ControlLawName(ControlLaw law);  // "tracking", "ibvs"
+enum class ControlLaw { kTracking, kIbvs, kPbvs };
+std::string_view ControlLawName(ControlLaw law);  // "tracking", "ibvs", "pbvs"
 std::optional<ControlLaw> ParseControlLaw(std::string_view name);
 
 enum class DepthSource { kCurrentView, kPlannedPose };
@@ -100,7 +107,7 @@ struct ControllerOptions {
 struct ControlStep {
   RobotState state = RobotState::kIdle;
   CameraTwist twist;          // saturated; zero unless tracking
-  double w = 0.0;             // the path parameter tracked (1 on the final reference and for ibvs)
+  double w = 0.0;             // the path parameter tracked (1 on the final reference, for ibvs and pbvs)
   double t_s = 0.0;           // the reference's time
   int usable_features = 0;    // measured, liftable and planned at w
   double error_norm = 0.0;    // |s - s_p|, stacked virtual-plane vector (dimensionless)
