@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Closed-loop quality on hard scenes: plan + tracking against classic IBVS,
-both on the same simulator (vsplan-robot --sim, the scenario's true camera,
+"""Closed-loop quality on hard scenes: plan + tracking against classic IBVS
+and classic PBVS, all on the same simulator (vsplan-robot --sim, the scenario's true camera,
 scene and noise) in the same run, judged against the true scene.
 
 For every scene whose straight line breaks a true constraint
@@ -10,6 +10,16 @@ tracked offline (`vsplan-robot --plan`, simulated clock, deterministic) by
   tracking  Shen–Chesi (43) along the plan (the default law)
   ibvs      classic IBVS straight to the desired features (--law ibvs; it
             needs the plan file only for the features and their depths)
+  pbvs      classic PBVS, camera centre on the straight line (--law pbvs;
+            current pose refined from the view on the plan's structure,
+            desired pose the plan's end)
+  prior     plan + tracking again, the request carrying a pose_prior: the
+            scenario's true pose off by a seeded 2 deg and 1 cm per axis,
+            declared with sigmas 5 deg and 2 cm (a user resolving a planar
+            ambiguity from the robot's kinematics)
+Plan + tracking needs a plan: `vsplan plan` exit 7 (an ambiguous estimate,
+never certified) is a "no plan" failure of it. The baselines only read the
+plan file (features, depths, end pose), so they run on whatever file exists.
 Success: reached (final true image error within 1 px + 2 sigma of the noise,
 against the true desired view), every feature in the image at every step,
 every obstacle clear (the judgement of ../shared/eval/check_robot.py).
@@ -17,6 +27,7 @@ Seeded (the scenarios' seeds), bounded (--max-time-s per run, a timeout per
 process). Prints a table and the failure reasons; --json FILE writes them.
 
 usage: closed_loop_quality.py BUILD_DIR SCENARIO_DIR [--limit N] [--jobs J] [--json FILE]
+                              [--columns tracking,prior,ibvs,pbvs]
 """
 import argparse
 import collections
@@ -26,6 +37,7 @@ import json
 import os
 import subprocess
 import sys
+import math
 import tempfile
 
 try:
@@ -74,30 +86,70 @@ def judge(sc, log_path):
     return None if rms <= limit else "not reached (final error %.1f px, %s)" % (rms, steps[-1].get("state", "?"))
 
 
-def run_scene(build, path, max_time_s):
+COLUMNS = (("tracking", "plan + tracking"), ("prior", "plan + tracking, request with a pose_prior"),
+           ("ibvs", "classic IBVS (+ obstacle guard)"), ("pbvs", "classic PBVS (+ obstacle guard)"))
+AMBIGUOUS_EXIT = 7
+
+
+def rotation_about(axis, angle):
+    k = axis / np.linalg.norm(axis)
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
+
+
+def with_pose_prior(request, sc):
+    """The request plus the scenario's true pose, seeded-perturbed, as a pose_prior."""
+    rng = np.random.default_rng(int(sc.get("noise_px", {}).get("seed", 0)) + 1)
+    R, t = np.asarray(sc["T_initial_desired"]["R"], float), np.asarray(sc["T_initial_desired"]["t_m"], float)
+    return dict(request, pose_prior={
+        "R_initial_desired": (rotation_about(rng.normal(size=3), math.radians(2.0)) @ R).tolist(),
+        "t_initial_desired": (t + rng.normal(0.0, 0.01, 3)).tolist(),
+        "rotation_sigma_deg": 5.0, "translation_sigma_m": 0.02})
+
+
+def make_plan(build, request_json, tmp, name):
+    """(plan path or None, vsplan plan exit code)."""
+    request, plan = os.path.join(tmp, name + "_request.json"), os.path.join(tmp, name + "_plan.json")
+    json.dump(request_json, open(request, "w"))
+    p = subprocess.run([os.path.join(build, "clients/vsplan"), "plan", request, "--out", plan],
+                       capture_output=True, text=True, timeout=300)
+    return (plan if os.path.exists(plan) else None), p.returncode
+
+
+def track(build, path, sc, plan, law, max_time_s, tmp, name):
+    log = os.path.join(tmp, name + ".jsonl")
+    try:
+        r = subprocess.run([os.path.join(build, "clients/robot/vsplan-robot"), "--sim", path, "--plan", plan,
+                            "--law", law, "--log", log, "--max-time-s", str(max_time_s)],
+                           capture_output=True, text=True, timeout=600)
+    except subprocess.TimeoutExpired:
+        return "robot timed out"
+    return judge(sc, log) if r.returncode in (0, 5) else "robot exit %d" % r.returncode
+
+
+def run_scene(build, path, max_time_s, columns):
     sc = json.load(open(path))
     result = {"scene": os.path.basename(path)}
     with tempfile.TemporaryDirectory() as tmp:
-        request, plan = os.path.join(tmp, "request.json"), os.path.join(tmp, "plan.json")
-        with open(request, "w") as out:
-            if subprocess.run([os.path.join(build, "clients/vsplan"), "synth", path], stdout=out,
-                              stderr=subprocess.DEVNULL, timeout=60).returncode != 0:
-                return dict(result, tracking="no request", ibvs="no request")
-        p = subprocess.run([os.path.join(build, "clients/vsplan"), "plan", request, "--out", plan],
-                           capture_output=True, text=True, timeout=120)
-        result["certified"] = p.returncode == 0
-        if not os.path.exists(plan):
-            why = "no plan (vsplan plan exit %d)" % p.returncode
-            return dict(result, tracking=why, ibvs=why)
-        for law in ("tracking", "ibvs"):
-            log = os.path.join(tmp, law + ".jsonl")
-            try:
-                r = subprocess.run([os.path.join(build, "clients/robot/vsplan-robot"), "--sim", path, "--plan", plan,
-                                    "--law", law, "--log", log, "--max-time-s", str(max_time_s)],
-                                   capture_output=True, text=True, timeout=600)
-                result[law] = judge(sc, log) if r.returncode in (0, 5) else "robot exit %d" % r.returncode
-            except subprocess.TimeoutExpired:
-                result[law] = "robot timed out"
+        s = subprocess.run([os.path.join(build, "clients/vsplan"), "synth", path], capture_output=True, text=True,
+                           timeout=60)
+        if s.returncode != 0:
+            return dict(result, **{c: "no request" for c in columns})
+        request = json.loads(s.stdout)
+        plan, code = make_plan(build, request, tmp, "plain")
+        result["plan_exit"] = code
+        for law in ("ibvs", "pbvs"):
+            if law in columns:
+                result[law] = track(build, path, sc, plan, law, max_time_s, tmp, law) if plan else \
+                    "no plan (vsplan plan exit %d)" % code
+        if "tracking" in columns:
+            result["tracking"] = track(build, path, sc, plan, "tracking", max_time_s, tmp, "tracking") \
+                if plan and code != AMBIGUOUS_EXIT else "no plan (vsplan plan exit %d)" % code
+        if "prior" in columns:
+            prior_plan, prior_code = make_plan(build, with_pose_prior(request, sc), tmp, "prior")
+            result["prior_plan_exit"] = prior_code
+            result["prior"] = track(build, path, sc, prior_plan, "tracking", max_time_s, tmp, "prior") \
+                if prior_plan and prior_code != AMBIGUOUS_EXIT else "no plan (vsplan plan exit %d)" % prior_code
     return result
 
 
@@ -109,24 +161,30 @@ def main():
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--max-time-s", type=float, default=60.0)
     parser.add_argument("--json")
+    parser.add_argument("--columns", default=",".join(c for c, _ in COLUMNS),
+                        help="comma-separated subset of tracking,prior,ibvs,pbvs")
     a = parser.parse_args()
+    columns = [c for c, _ in COLUMNS if c in a.columns.split(",")]
     files = [f for f in sorted(glob.glob(os.path.join(a.scenarios, "*.json")))
              if any(json.load(open(f)).get("straight_line_breaks", {}).values())][:a.limit]
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
-        results = list(pool.map(lambda f: run_scene(a.build, f, a.max_time_s), files))
+        results = list(pool.map(lambda f: run_scene(a.build, f, a.max_time_s, columns), files))
     n = len(results)
+    names = dict(COLUMNS)
     print("| law | success | of %d hard scenes |" % n)
     print("| --- | ---: | ---: |")
-    for law in ("tracking", "ibvs"):
+    for law in columns:
         ok = sum(r[law] is None for r in results)
-        print("| %s | %d | %.1f %% |" % ("plan + tracking" if law == "tracking" else "classic IBVS", ok, 100.0 * ok / n))
-    for law in ("tracking", "ibvs"):
+        print("| %s | %d | %.1f %% |" % (names[law], ok, 100.0 * ok / n))
+    for law in columns:
         reasons = collections.Counter(
             (r[law].split(" (")[0] if r[law] else "success") for r in results)
         print("%s: %s" % (law, dict(reasons)))
-    for r in results:
-        if r["tracking"]:
-            print("  tracking failed on %s: %s" % (r["scene"], r["tracking"]))
+    print("vsplan plan exits: %s" % dict(collections.Counter(r.get("plan_exit") for r in results)))
+    for law in columns:
+        for r in results:
+            if r[law]:
+                print("  %s failed on %s: %s" % (law, r["scene"], r[law]))
     if a.json:
         json.dump(results, open(a.json, "w"), indent=1)
     return 0
