@@ -34,7 +34,7 @@ TEST(RobotCliTest, HelpListsTheFlags) {
 TEST(RobotCliTest, MisuseExitsWithTheUsageCode) {
   EXPECT_EQ(RunCommand({VSPLAN_ROBOT_PATH}, 10.0), std::optional<int>(2));  // no --sim
   EXPECT_EQ(
-      RunCommand({VSPLAN_ROBOT_PATH, "--sim", ScenarioPath("pinhole-visibility").string(), "--law", "pbvs"}, 10.0),
+      RunCommand({VSPLAN_ROBOT_PATH, "--sim", ScenarioPath("pinhole-visibility").string(), "--law", "visual"}, 10.0),
       std::optional<int>(2));
   std::optional<ChildProcess> bad_environment = ChildProcess::Start(
       {VSPLAN_ROBOT_PATH, "--sim", ScenarioPath("pinhole-visibility").string()}, {"VSPLAN_ROBOT_RATE_HZ=fast"});
