@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "essential.h"
 #include "estimation_steps.h"
@@ -143,8 +144,17 @@ std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, cons
 std::optional<ModelFit> FitPlane(const std::vector<BearingPair>& pairs, const Conditioning& c, double threshold,
                                  const EstimationOptions& options) {
   const auto fit = [&](const std::vector<int>& indices) { return DltHomography(pairs, indices, c.initial, c.desired); };
+  // RANSAC scores one hypothesis over every correspondence in turn: its
+  // inverse is computed once per hypothesis, not once per correspondence.
+  // (NaN compares unequal to every matrix, so the first is always computed.)
+  Eigen::Matrix3d last = Eigen::Matrix3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Matrix3d last_inverse = last;
   const auto residual = [&](const Eigen::Matrix3d& H, int i) {
-    return HomographyTransferErrorPx(H, H.inverse(), pairs[i]);
+    if (H != last) {
+      last = H;
+      last_inverse = H.inverse();
+    }
+    return HomographyTransferErrorPx(H, last_inverse, pairs[i]);
   };
   return FitModel(EstimationMethod::kHomography, kMinCorrespondencesPlanar, pairs, fit, residual, threshold, options);
 }
