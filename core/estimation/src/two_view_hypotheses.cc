@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "essential.h"
 #include "estimation_steps.h"
@@ -102,8 +103,14 @@ Conditioning ConditioningOf(const std::vector<BearingPair>& pairs) {
 std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, const Conditioning& c, double threshold,
                                      const EstimationOptions& options) {
   if (pairs.size() < static_cast<size_t>(kMinCorrespondencesEssential)) return std::nullopt;
-  const auto fit = [&](const std::vector<int>& indices) {
-    return EightPointEssential(pairs, indices, c.initial, c.desired);
+  // The loose and the tight RANSAC below solve the same samples when there
+  // are few points (both enumerate them, and LO-RANSAC's refit on all of
+  // them recurs): each sample is solved once.
+  std::map<std::vector<int>, std::vector<Eigen::Matrix3d>> solved;
+  const auto fit = [&](const std::vector<int>& indices) -> const std::vector<Eigen::Matrix3d>& {
+    auto [it, inserted] = solved.try_emplace(indices);
+    if (inserted) it->second = EightPointEssential(pairs, indices, c.initial, c.desired);
+    return it->second;
   };
   const auto residual = [&](const Eigen::Matrix3d& E, int i) { return EssentialSampsonErrorPx(E, pairs[i]); };
   // With many correspondences and nearly all inliers, the eight-point
