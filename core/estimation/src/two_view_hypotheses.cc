@@ -103,9 +103,10 @@ Conditioning ConditioningOf(const std::vector<BearingPair>& pairs) {
 std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, const Conditioning& c, double threshold,
                                      const EstimationOptions& options) {
   if (pairs.size() < static_cast<size_t>(kMinCorrespondencesEssential)) return std::nullopt;
-  // The loose and the tight RANSAC below solve the same samples when there
-  // are few points (both enumerate them, and LO-RANSAC's refit on all of
-  // them recurs): each sample is solved once.
+  // With few points the draws repeat samples (nine points have nine
+  // eight-point samples), within and across the loose and the tight RANSAC
+  // below, and LO-RANSAC's refit on all of them recurs: each distinct
+  // sample is solved once (the solver is pure, results are unchanged).
   std::map<std::vector<int>, std::vector<Eigen::Matrix3d>> solved;
   const auto fit = [&](const std::vector<int>& indices) -> const std::vector<Eigen::Matrix3d>& {
     auto [it, inserted] = solved.try_emplace(indices);
