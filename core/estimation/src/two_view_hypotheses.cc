@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <map>
 
 #include "essential.h"
 #include "estimation_steps.h"
@@ -101,8 +103,15 @@ Conditioning ConditioningOf(const std::vector<BearingPair>& pairs) {
 std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, const Conditioning& c, double threshold,
                                      const EstimationOptions& options) {
   if (pairs.size() < static_cast<size_t>(kMinCorrespondencesEssential)) return std::nullopt;
-  const auto fit = [&](const std::vector<int>& indices) {
-    return EightPointEssential(pairs, indices, c.initial, c.desired);
+  // With few points the draws repeat samples (nine points have nine
+  // eight-point samples), within and across the loose and the tight RANSAC
+  // below, and LO-RANSAC's refit on all of them recurs: each distinct
+  // sample is solved once (the solver is pure, results are unchanged).
+  std::map<std::vector<int>, std::vector<Eigen::Matrix3d>> solved;
+  const auto fit = [&](const std::vector<int>& indices) -> const std::vector<Eigen::Matrix3d>& {
+    auto [it, inserted] = solved.try_emplace(indices);
+    if (inserted) it->second = EightPointEssential(pairs, indices, c.initial, c.desired);
+    return it->second;
   };
   const auto residual = [&](const Eigen::Matrix3d& E, int i) { return EssentialSampsonErrorPx(E, pairs[i]); };
   // With many correspondences and nearly all inliers, the eight-point
@@ -143,8 +152,17 @@ std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, cons
 std::optional<ModelFit> FitPlane(const std::vector<BearingPair>& pairs, const Conditioning& c, double threshold,
                                  const EstimationOptions& options) {
   const auto fit = [&](const std::vector<int>& indices) { return DltHomography(pairs, indices, c.initial, c.desired); };
+  // RANSAC scores one hypothesis over every correspondence in turn: its
+  // inverse is computed once per hypothesis, not once per correspondence.
+  // (NaN compares unequal to every matrix, so the first is always computed.)
+  Eigen::Matrix3d last = Eigen::Matrix3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Matrix3d last_inverse = last;
   const auto residual = [&](const Eigen::Matrix3d& H, int i) {
-    return HomographyTransferErrorPx(H, H.inverse(), pairs[i]);
+    if (H != last) {
+      last = H;
+      last_inverse = H.inverse();
+    }
+    return HomographyTransferErrorPx(H, last_inverse, pairs[i]);
   };
   return FitModel(EstimationMethod::kHomography, kMinCorrespondencesPlanar, pairs, fit, residual, threshold, options);
 }
