@@ -19,7 +19,8 @@ constexpr std::string_view kShowUsage =
     "usage: vsplan show PLAN.json --svg FILE [--view image|path|both]\n"
     "  draw a plan (as written by `vsplan plan`) as SVG: the image with every feature's\n"
     "  planned trajectory, and the 3D camera path; \"-\" reads the plan from standard\n"
-    "  input or writes the SVG to standard output\n";
+    "  input or writes the SVG to standard output; --view: the image, the path or both\n"
+    "  (default both)\n";
 
 struct ShowArguments {
   std::string plan_path;
