@@ -56,8 +56,6 @@ struct FeedbackTap {
     }
     return std::nullopt;
   }
-  // One take size throughout: Cyclone's loan buffer of a reader keeps the
-  // size of its first take (a larger one later corrupted the heap).
   static constexpr std::size_t kTake = 64;
   void Drain() {
     for (;;) {

@@ -1,5 +1,7 @@
 #include "vsplan/dds/endpoints.h"
 
+#include <algorithm>
+
 #include "qos_internal.h"
 #include "sample_codec.h"
 
@@ -104,9 +106,11 @@ DdsResult<bool> Reader<Message>::WaitForData(double timeout_s) {
 template <class Message>
 DdsResult<std::vector<Message>> Reader<Message>::Take(std::size_t max, std::vector<std::string>* gone_keys) {
   using Codec = internal::SampleCodec<Message>;
-  std::vector<void*> samples(max, nullptr);  // null: Cyclone lends its own buffers
+  loan_slots_ = std::max(loan_slots_, max);
+  std::vector<void*> samples(loan_slots_, nullptr);  // null: Cyclone lends its own buffers
   std::vector<dds_sample_info_t> infos(max);
-  const dds_return_t taken = dds_take(reader_.get(), samples.data(), infos.data(), max, static_cast<uint32_t>(max));
+  const dds_return_t taken =
+      dds_take(reader_.get(), samples.data(), infos.data(), samples.size(), static_cast<uint32_t>(max));
   if (taken < 0) return MakeDdsError("dds_take", taken);
   std::vector<Message> messages;
   for (dds_return_t i = 0; i < taken; ++i) {

@@ -58,10 +58,7 @@ class Reader {
   // leaves its robot_id's feedback instance without writers once the
   // liveliness lease expires). The keys of the samples (data or not) whose
   // instance is no longer alive go to `gone_keys` when given, possibly more
-  // than once. Use one `max` per reader: a take larger than an earlier one
-  // on the same reader corrupted the heap in the execution fault tests
-  // (Cyclone lends its reader's sample buffer, sized at the first take;
-  // seen with Debian 12's Cyclone, not investigated further).
+  // than once. `max` may change from one call to the next (see loan_slots_).
   DdsResult<std::vector<Message>> Take(std::size_t max = 16, std::vector<std::string>* gone_keys = nullptr);
   // Blocks until a sample is available or timeout_s passed: true when data
   // is there (a waitset on a read condition, no polling).
@@ -79,6 +76,16 @@ class Reader {
   Entity condition_;  // read condition on any sample, for WaitForData
   Entity waitset_;
   std::uint64_t rejected_ = 0;
+  // With a null sample array, Cyclone 0.10.x (Debian 12 ships 0.10.2) lends
+  // one buffer per reader, sized to the largest `maxs` ever used on it, and
+  // every later take fills that many entries of the caller's pointer array
+  // whatever `bufsz` says (dds_read.c, dds_read_impl: realloc_samples with
+  // m_loan_size as the count). A take smaller than an earlier one wrote past
+  // the array and corrupted the heap. Take() therefore sizes its pointer
+  // array to the largest `max` used so far on this reader. Cyclone 11 (the
+  // reader loan cache went with eclipse-cyclonedds PR #1676) fills at most
+  // bufsz entries, where the larger array is harmless.
+  std::size_t loan_slots_ = 0;
 };
 
 }  // namespace vsplan::dds
