@@ -36,6 +36,8 @@ const char* const kRobotUsage =
     "  --watchdog-periods N   zero twist when no reference for N periods (default 3)\n"
     "  --min-features N       zero twist, lost_features, below N tracked features (default 4)\n"
     "  --convergence-px PX    converged when the removable error is below PX (default 0.2)\n"
+    "  --residual-floor-px PX and the error itself below PX + F x the pixel noise seen (default 1)\n"
+    "  --residual-noise-factor F                                  (default 2)\n"
     "  --metres-per-unit A    alpha of Shen-Chesi (44) for a plan that is not metric (default 1)\n"
     "  --max-time-s T         offline: stop after T s of loop time (default 120)\n"
     "  --realtime             offline: run at the wall-clock rate instead of as fast as possible\n"
@@ -129,6 +131,10 @@ std::map<std::string, Setter> ValueSetters() {
          return value.has_value();
        }},
       {"convergence-px", PositiveNumber([](RobotOptions& o) -> double& { return o.controller.convergence_px; })},
+      {"residual-floor-px",
+       PositiveNumber([](RobotOptions& o) -> double& { return o.controller.residual_floor_px; })},
+      {"residual-noise-factor",
+       PositiveNumber([](RobotOptions& o) -> double& { return o.controller.residual_noise_factor; })},
       {"metres-per-unit", PositiveNumber([](RobotOptions& o) -> double& { return o.metres_per_unit; })},
       {"max-time-s", PositiveNumber([](RobotOptions& o) -> double& { return o.max_time_s; })},
       {"sim-seed",

@@ -29,13 +29,15 @@ struct LoopResult {
   double max_rotation_deviation_deg = 0.0;
   MotionPose final_pose;
   int current_view_steps = 0;
+  double final_twist_norm = 0.0;  // |(v, omega)| of the last step
 };
 
 // The service's clock of Shen–Chesi (42).
 ReferenceClock Clock(int k, double lambda1, double lambda2) { return ClockAt(k * kPeriodS, lambda1, lambda2); }
 
-LoopResult RunLoop(const TrackedPlan& plan, const ControllerOptions& options, int max_steps) {
-  EyeInHandSimulator sim(plan.scene.camera.intrinsics(), plan.scene.points_initial, PixelNoise{});
+LoopResult RunLoop(const TrackedPlan& plan, const ControllerOptions& options, int max_steps,
+                   const PixelNoise& noise = {}) {
+  EyeInHandSimulator sim(plan.scene.camera.intrinsics(), plan.scene.points_initial, noise);
   TrackingController controller(plan, options);
   LoopResult result;
   for (int k = 0; k < max_steps; ++k) {
@@ -50,6 +52,7 @@ LoopResult RunLoop(const TrackedPlan& plan, const ControllerOptions& options, in
     result.max_rotation_deviation_deg =
         std::max(result.max_rotation_deviation_deg,
                  RotationErrorDeg(sim.pose().R_initial_camera, planned.pose.R_initial_camera));
+    result.final_twist_norm = step.twist.Stacked().norm();
     if (IsFinalState(step.state)) break;
     sim.Apply(step.twist, kPeriodS);
   }
@@ -80,6 +83,37 @@ TEST(TrackingControllerTest, IbvsGoesStraightToTheDesiredFeatures) {
   const LoopResult run = RunLoop(plan, options, 3000);
   EXPECT_EQ(run.state, RobotState::kConverged);
   EXPECT_LT((run.final_pose.t_initial_camera - plan.scene.t_initial_desired).norm(), 1e-3);
+}
+
+// A desired view no camera pose reproduces (alternating 2 px offsets, not a
+// rigid motion's image): IBVS settles where its removable error vanishes,
+// 2 px RMS from the desired pixels. Without noise that is no arrival (the
+// limit is the 1 px floor): the state stays tracking. With 1 px of noise the
+// limit is 1 + 2 * 1 px, the tolerance by which arrival is judged, and the
+// same rest is accepted; so is the exact goal under that noise.
+TrackedPlan UnreachableDesiredView(double offset_px) {
+  TrackedPlan plan = BentPathPlan(PinholeCamera());
+  for (std::size_t j = 0; j < plan.scene.pixel_correction_desired.size(); ++j) {
+    plan.scene.pixel_correction_desired[j] = Eigen::Vector2d(j % 2 == 0 ? offset_px : -offset_px, 0.0);
+  }
+  return plan;
+}
+
+TEST(TrackingControllerTest, ARestAwayFromTheDesiredViewIsNotConvergedWithoutNoise) {
+  ControllerOptions options;
+  options.law = ControlLaw::kIbvs;
+  const LoopResult run = RunLoop(UnreachableDesiredView(2.0), options, 3000);
+  EXPECT_EQ(run.state, RobotState::kTracking);
+  EXPECT_LT(run.final_twist_norm, 1e-4);  // at rest: only the residual is left
+}
+
+TEST(TrackingControllerTest, TheResidualLimitGrowsWithTheNoiseSeen) {
+  ControllerOptions options;
+  options.law = ControlLaw::kIbvs;
+  const PixelNoise noise{NoiseDistribution::kGaussian, 1.0, 7};
+  EXPECT_EQ(RunLoop(UnreachableDesiredView(2.0), options, 3000, noise).state, RobotState::kConverged);
+  EXPECT_EQ(RunLoop(UnreachableDesiredView(4.0), options, 3000, noise).state, RobotState::kTracking);
+  EXPECT_EQ(RunLoop(BentPathPlan(PinholeCamera()), options, 3000, noise).state, RobotState::kConverged);
 }
 
 TEST(TrackingControllerTest, PbvsGoesStraightToThePlansEndPose) {

@@ -156,6 +156,48 @@ TwistDofs TrackingController::Dofs() const {
                                                                            : TwistDofs::kFull;
 }
 
+namespace {
+
+struct WindowStatistics {
+  int features = 0;               // with at least one sample in the window
+  double error_rms_px = 0.0;      // RMS over features of the window-mean error
+  double removable_rms_px = 0.0;  // RMS over features of the window-mean removable error
+  double noise_sigma_px = 0.0;    // per-coordinate scatter of the errors about their means
+};
+
+template <class Window>
+WindowStatistics Statistics(const Window& window, std::size_t feature_count) {
+  WindowStatistics statistics;
+  double error_squared = 0.0, removable_squared = 0.0, scatter_squared = 0.0;
+  int scatter_dof = 0;
+  for (std::size_t j = 0; j < feature_count; ++j) {
+    Eigen::Vector2d error_sum = Eigen::Vector2d::Zero(), removable_sum = Eigen::Vector2d::Zero();
+    int count = 0;
+    for (const auto& errors : window) {
+      if (!errors[j]) continue;
+      error_sum += errors[j]->error_px;
+      removable_sum += errors[j]->removable_px;
+      ++count;
+    }
+    if (count == 0) continue;
+    const Eigen::Vector2d error_mean = error_sum / count;
+    for (const auto& errors : window) {
+      if (errors[j]) scatter_squared += (errors[j]->error_px - error_mean).squaredNorm();
+    }
+    scatter_dof += 2 * (count - 1);
+    error_squared += error_mean.squaredNorm();
+    removable_squared += (removable_sum / count).squaredNorm();
+    ++statistics.features;
+  }
+  if (statistics.features == 0) return statistics;
+  statistics.error_rms_px = std::sqrt(error_squared / statistics.features);
+  statistics.removable_rms_px = std::sqrt(removable_squared / statistics.features);
+  statistics.noise_sigma_px = scatter_dof > 0 ? std::sqrt(scatter_squared / scatter_dof) : 0.0;
+  return statistics;
+}
+
+}  // namespace
+
 bool TrackingController::ConvergedAfter(std::span<const std::optional<Eigen::Vector2d>> measured,
                                         const PlannedFeatures& planned) {
   const std::vector<Eigen::Vector2d> removable = RemovableErrorPx();
@@ -169,24 +211,11 @@ bool TrackingController::ConvergedAfter(std::span<const std::optional<Eigen::Vec
   window_next_ = (window_next_ + 1) % options_.convergence_window;
   window_filled_ = std::min(window_filled_ + 1, options_.convergence_window);
   if (window_filled_ < options_.convergence_window) return false;
-  double error_squared = 0.0, removable_squared = 0.0;
-  int features = 0;
-  for (std::size_t j = 0; j < planned.features.size(); ++j) {
-    FeatureErrors sum{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
-    int count = 0;
-    for (const auto& errors : window_) {
-      if (!errors[j]) continue;
-      sum.error_px += errors[j]->error_px;
-      sum.removable_px += errors[j]->removable_px;
-      ++count;
-    }
-    if (count == 0) continue;
-    error_squared += (sum.error_px / count).squaredNorm();
-    removable_squared += (sum.removable_px / count).squaredNorm();
-    ++features;
-  }
-  return features > 0 && std::sqrt(removable_squared / features) <= options_.convergence_px &&
-         std::sqrt(error_squared / features) <= options_.residual_limit_px;
+  const WindowStatistics statistics = Statistics(window_, planned.features.size());
+  if (statistics.features == 0) return false;
+  const double residual_limit_px =
+      options_.residual_floor_px + options_.residual_noise_factor * statistics.noise_sigma_px;
+  return statistics.removable_rms_px <= options_.convergence_px && statistics.error_rms_px <= residual_limit_px;
 }
 
 ControlStep TrackingController::Step(std::span<const std::optional<Eigen::Vector2d>> measured,

@@ -14,12 +14,22 @@
 //                 convergence_window steps, the mean of the error the camera
 //                 can still remove (its projection L L^+ e on the range of the
 //                 interaction matrix, in pixels) is within convergence_px
-//                 RMS, and the mean error itself within residual_limit_px
-//                 (so that a local minimum of IBVS is not taken for the
-//                 goal); zero twist from then on. With noisy desired pixels
-//                 no pose reproduces them all, so the error itself settles
-//                 at the noise, not at zero: only its removable part can be
-//                 asked to vanish.
+//                 RMS, and the mean error itself within
+//                 residual_floor_px + residual_noise_factor * sigma, sigma
+//                 the pixel noise seen over the same window (the scatter of
+//                 each feature's error about its window mean), so that a
+//                 local minimum of IBVS is not taken for the goal; zero
+//                 twist from then on. With noisy desired pixels no pose
+//                 reproduces them all, so the error itself settles at the
+//                 noise, not at zero: only its removable part can be asked
+//                 to vanish. At the goal the error is the desired view's
+//                 noise, sqrt(2) sigma RMS, inside the limit; a pose whose
+//                 true image error exceeds floor + factor * sigma (the
+//                 tolerance by which arrival is judged, 1 px + 2 sigma)
+//                 shows a larger one. The desired pixels were recorded by
+//                 the same camera, so its live noise stands for theirs.
+//                 Away from the goal the state stays tracking: the caller's
+//                 timeout ends such an execution.
 //   aborted       Abort() was called; zero twist from the next step on
 //   watchdog      tracking, and no fresh reference: zero twist from then on
 //   lost_features fewer than min_features planned features usable; zero
@@ -94,7 +104,10 @@ struct ControllerOptions {
   TwistLimits limits;
   int min_features = 4;             // fewer usable planned features: lost_features
   double convergence_px = 0.2;      // RMS over features of the windowed mean removable error
-  double residual_limit_px = 3.0;   // RMS over features of the windowed mean error
+  // The windowed mean error's RMS over features must be within
+  // residual_floor_px + residual_noise_factor * (the window's pixel noise).
+  double residual_floor_px = 1.0;
+  double residual_noise_factor = 2.0;
   int convergence_window = 50;      // control steps on the final reference
   double max_pose_residual = 0.05;  // virtual-plane RMS accepted from the pose refinement
   // kCurrentView: refine the pose from the view, the planned pose when that
