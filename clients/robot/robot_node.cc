@@ -1,6 +1,9 @@
 #include "robot_node.h"
 
 #include "control_step.h"
+
+#include <algorithm>
+#include <limits>
 #include "vsplan/core/tracking/reference_clock.h"
 #include "vsplan/dds/qos.h"
 
@@ -10,6 +13,8 @@ namespace {
 
 // Plans kept for executions that may still start.
 constexpr std::size_t kMaxKeptPlans = 16;
+// How far past the watchdog age the early watchdog step runs (seconds).
+constexpr double kWatchdogSlackS = 1e-4;
 
 template <class Endpoint>
 dds::DdsStatus Assign(std::optional<Endpoint>& slot, dds::DdsResult<Endpoint> created) {
@@ -104,6 +109,10 @@ dds::DdsStatus RobotNode::TakeInputs(double now_s) {
       if (pending_start_ == command.execution_id) pending_start_.reset();
     }
   }
+  return TakeReferences(now_s);
+}
+
+dds::DdsStatus RobotNode::TakeReferences(double now_s) {
   dds::DdsResult<std::vector<dds::TrackingReferenceMessage>> references = references_in_->Take();
   if (!references.ok()) return references.error();
   for (dds::TrackingReferenceMessage& reference : references.value()) {
@@ -112,6 +121,28 @@ dds::DdsStatus RobotNode::TakeInputs(double now_s) {
     execution_->reference_received_s = now_s;
   }
   return std::nullopt;
+}
+
+double RobotNode::WatchdogDeadlineS() const {
+  if (!execution_ || !execution_->reference || execution_->controller.state() != RobotState::kTracking)
+    return std::numeric_limits<double>::infinity();
+  // Just past the age FreshReference still accepts.
+  return execution_->reference_received_s + options_.watchdog_s() + kWatchdogSlackS;
+}
+
+bool RobotNode::AwaitNextStep(double step_s) {
+  for (;;) {
+    const double deadline_s = WatchdogDeadlineS();
+    const double wake_s = std::min(step_s, deadline_s);
+    const double now_s = clock_.NowS();
+    if (now_s >= wake_s) return deadline_s < step_s;
+    dds::DdsResult<bool> arrived = references_in_->WaitForData(wake_s - now_s);
+    if (!arrived.ok()) {
+      clock_.SleepUntil(wake_s);  // the step reports the reader's error
+    } else if (arrived.value() && TakeReferences(clock_.NowS())) {
+      clock_.SleepUntil(wake_s);
+    }
+  }
 }
 
 std::optional<ReferenceClock> RobotNode::FreshReference(double now_s) const {
@@ -169,9 +200,13 @@ dds::DdsStatus RobotNode::Step(std::int64_t k, double now_s) {
 dds::DdsStatus RobotNode::Run(const std::atomic<bool>& stop) {
   const double start_s = clock_.NowS();
   dds::DdsStatus status;
+  double step_s = start_s;
   for (std::int64_t k = 0; !stop.load() && !status; ++k) {
     status = Step(k, clock_.NowS());
-    clock_.SleepUntil(start_s + (k + 1) * options_.period_s());
+    step_s += options_.period_s();
+    // A watchdog that trips between two periods runs its step at once (the
+    // schedule of the later ones is kept).
+    if (AwaitNextStep(step_s)) step_s -= options_.period_s();
   }
   robot_.Stop();
   return status;

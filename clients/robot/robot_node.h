@@ -21,6 +21,12 @@
 //                the controller trips to watchdog (tracking_controller.h)
 // and publishes RobotFeedback (every period, idle too) and the ROS 2 twist
 // (every period while tracking, and the zero twist once when it stops).
+//
+// Between periods it waits on the reference reader (a waitset, no polling):
+// a reference's age counts from its arrival, not from the next period, and
+// when the watchdog age of the last reference falls before the next period
+// that step runs at once. So a robot whose service dies stops within the
+// watchdog time of the last reference it got, not up to two periods later.
 
 #include <atomic>
 #include <cstdint>
@@ -63,6 +69,13 @@ class RobotNode {
   RobotNode(const RobotOptions& options, Robot& robot, LoopClock& clock, RunLog* log, dds::Participant participant);
 
   dds::DdsStatus TakeInputs(double now_s);
+  dds::DdsStatus TakeReferences(double now_s);
+  // When a tracking execution's last reference gets too old (infinity when
+  // nothing is being tracked).
+  double WatchdogDeadlineS() const;
+  // Waits until step_s, taking references as they arrive; returns early,
+  // true, when the watchdog deadline comes first.
+  bool AwaitNextStep(double step_s);
   void StartExecution(const std::string& execution_id);
   std::optional<ReferenceClock> FreshReference(double now_s) const;
   dds::DdsStatus Step(std::int64_t k, double now_s);

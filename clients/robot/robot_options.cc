@@ -33,7 +33,7 @@ const char* const kRobotUsage =
     "  --lambda1, --lambda2   gains (1/s) of the offline clock (default 0.5, 2); the service sends its own\n"
     "  --max-linear-mps V     twist saturation (default 1)\n"
     "  --max-angular-radps W  (default 1.5708)\n"
-    "  --watchdog-periods N   zero twist when no reference for N periods (default 3)\n"
+    "  --watchdog-periods N   zero twist when no reference for N periods (default 5)\n"
     "  --min-features N       zero twist, lost_features, below N tracked features (default 4)\n"
     "  --convergence-px PX    converged when the removable error is below PX (default 0.2)\n"
     "  --residual-floor-px PX and the error itself below PX + F x the pixel noise seen (default 1)\n"

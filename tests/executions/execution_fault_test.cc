@@ -2,7 +2,7 @@
 // loopback DDS, timed on the wall clock from the robot's own feedback (this
 // test reads RobotFeedback as a third participant):
 //   - the server killed mid-execution: the robot stops (zero twist) within
-//     its watchdog (3 periods) and reports watchdog;
+//     its watchdog (5 periods) and reports watchdog;
 //   - the robot restarted mid-execution: the service reports robot_lost and
 //     the new robot process never moves (it ignores the stale START);
 //   - cancel: zero twist within one control period;
@@ -26,7 +26,7 @@ namespace vsplan::execution_test {
 namespace {
 
 constexpr double kRobotPeriodS = 0.01;  // vsplan-robot's default 100 Hz
-constexpr double kWatchdogS = 3 * kRobotPeriodS;
+constexpr double kWatchdogS = 5 * kRobotPeriodS;  // vsplan-robot's default
 const char* const kScenario = "pinhole-visibility";
 
 // The robot's feedback as a third participant sees it.
@@ -120,12 +120,11 @@ TEST(ExecutionFaults, ServerKilledMidExecutionStopsTheRobotWithinItsWatchdog) {
   std::printf("server killed: robot at zero twist in watchdog %.1f ms after the kill (watchdog %.0f ms)\n", after_ms,
               kWatchdogS * 1e3);
   RecordProperty("watchdog_after_kill_ms", std::to_string(after_ms));
-  // The robot times a reference from the control step that took it (its
-  // loop reads DDS once a period) and trips at its first step more than the
-  // watchdog later: from the kill that is at most the watchdog plus two
-  // periods (the last reference taken up to one period after the kill, the
-  // trip step up to one period past the watchdog), plus delivery.
-  EXPECT_LE(after_ms, (kWatchdogS + 2 * kRobotPeriodS) * 1e3 + 5.0);
+  // The robot times a reference from its arrival (it waits on the reader
+  // between periods) and runs the trip step as soon as the watchdog age
+  // passes: the last reference arrived before the kill, so the stop comes
+  // within the watchdog of it, plus the feedback's delivery.
+  EXPECT_LE(after_ms, kWatchdogS * 1e3 + 5.0);  // + delivery and scheduling
   // It stays stopped.
   const auto moving = tap.First(
       [&](const dds::RobotFeedbackMessage& f) { return f.robot_id == run.robot_id && !f.twist.IsZero(); }, 0.5);

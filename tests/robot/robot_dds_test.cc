@@ -175,7 +175,7 @@ TEST(RobotDdsTest, LateJoiningRobotIgnoresAStaleStartAndTracksOnAFreshOne) {
 }
 
 // Tracking, then references stop (the service vanished or stalled): zero
-// twist and watchdog after --watchdog-periods (3 x 10 ms).
+// twist and watchdog after --watchdog-periods (5 x 10 ms).
 TEST(RobotDdsTest, WatchdogStopsTheRobotWhenReferencesStop) {
   constexpr std::uint32_t kDomain = 42;
   const std::filesystem::path directory = TemporaryDirectory("dds-watchdog");
@@ -206,7 +206,7 @@ TEST(RobotDdsTest, WatchdogStopsTheRobotWhenReferencesStop) {
       },
       5.0);
   ASSERT_TRUE(tripped_after_s.has_value());
-  // 30 ms of deadline plus at most a period and the delivery; generous for a
+  // 50 ms of deadline plus the delivery; generous for a
   // loaded machine.
   EXPECT_LT(*tripped_after_s, 0.2);
   RecordProperty("watchdog_after_ms", std::to_string(1000 * *tripped_after_s));
@@ -277,12 +277,12 @@ TEST(RobotDdsTest, ServiceNoticesTheRobotVanishing) {
       2.0));
 }
 
-// A service offering references every 50 ms cannot serve a robot whose
-// watchdog is 30 ms: DDS refuses the match (offered deadline > requested).
+// A service offering references every 100 ms cannot serve a robot whose
+// watchdog is 50 ms: DDS refuses the match (offered deadline > requested).
 TEST(RobotDdsTest, ReferencesSlowerThanTheWatchdogAreRefusedByTheDeadlineQos) {
   constexpr std::uint32_t kDomain = 45;
   const std::filesystem::path directory = TemporaryDirectory("dds-deadline");
-  Service service = Service::Create(kDomain, 20.0);
+  Service service = Service::Create(kDomain, 10.0);
   RobotProcess robot = StartRobot("pinhole-visibility", "dds_robot_5", kDomain, directory);
   ASSERT_TRUE(WaitFor([&] { return service.feedback.MatchedWriters() > 0; }, kDiscoveryTimeoutS));
   EXPECT_TRUE(WaitFor([&] { return service.references.OfferedIncompatibleQosTotal() > 0; }, 5.0));
