@@ -45,22 +45,12 @@
 #include <vector>
 
 #include "connection_peer.h"
+#include "front_options.h"
 #include "request_framer.h"
 
 namespace vsplan::service {
 
 using FrontClock = std::chrono::steady_clock;
-
-struct FrontOptions {
-  int max_connections = 1024;
-  double header_timeout_ms = 10000.0;
-  double body_timeout_ms = 30000.0;
-  double keep_alive_timeout_ms = 5000.0;
-  double write_timeout_ms = 30000.0;
-  int max_requests_per_connection = 1000;
-  double drain_timeout_ms = 15000.0;
-  FramingLimits framing;
-};
 
 // A complete request, as the front hands it on.
 struct FramedRequest {

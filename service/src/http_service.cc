@@ -239,9 +239,9 @@ std::string HttpService::Refuse(const Refusal& refusal) {
 void HttpService::RegisterRoutes() {
   httplib::Server& server = server_;
   // Advertised in responses' Keep-Alive field; the front enforces them.
-  server.set_keep_alive_timeout(static_cast<time_t>(options_.keep_alive_timeout_ms / 1000.0));
-  server.set_keep_alive_max_count(options_.max_requests_per_connection);
-  server.set_payload_max_length(options_.max_body_bytes);  // the front enforces it first
+  server.set_keep_alive_timeout(static_cast<time_t>(options_.front.keep_alive_timeout_ms / 1000.0));
+  server.set_keep_alive_max_count(options_.front.max_requests_per_connection);
+  server.set_payload_max_length(options_.front.framing.max_body_bytes);  // the front enforces it first
   server.set_pre_routing_handler([this](const auto& q, auto& r) { return BeforeRouting(q, r); });
   const std::string plan_path = std::string("/v1/plans/(") + kPlanIdPattern + ")";
   server.Post("/v1/plans", [this](const auto& q, auto& r) { PostPlan(q, r); });

@@ -63,25 +63,10 @@ sigset_t TerminationSignals() {
 void RaiseDescriptorLimit(const ServerOptions& options) {
   rlimit limit{};
   if (::getrlimit(RLIMIT_NOFILE, &limit) != 0) return;
-  const rlim_t wanted = static_cast<rlim_t>(options.max_connections) + 2 * options.workers + kSpareDescriptors;
+  const rlim_t wanted = static_cast<rlim_t>(options.front.max_connections) + 2 * options.workers + kSpareDescriptors;
   if (limit.rlim_cur >= wanted) return;
   limit.rlim_cur = limit.rlim_max == RLIM_INFINITY ? wanted : std::min(wanted, limit.rlim_max);
   ::setrlimit(RLIMIT_NOFILE, &limit);
-}
-
-FrontOptions FrontOptionsOf(const ServerOptions& options) {
-  FrontOptions front;
-  front.max_connections = options.max_connections;
-  front.header_timeout_ms = options.header_timeout_ms;
-  front.body_timeout_ms = options.body_timeout_ms;
-  front.keep_alive_timeout_ms = options.keep_alive_timeout_ms;
-  front.write_timeout_ms = options.write_timeout_ms;
-  front.max_requests_per_connection = options.max_requests_per_connection;
-  front.drain_timeout_ms = options.drain_timeout_ms;
-  front.framing.max_body_bytes = options.max_body_bytes;
-  front.framing.max_header_bytes = options.max_header_bytes;
-  front.framing.max_header_fields = options.max_header_fields;
-  return front;
 }
 
 // The DDS side of the executions (null with --dds-config none, or when DDS
@@ -117,7 +102,7 @@ int Serve(const ServerOptions& options) {
   Lane request_lane(options.threads);
   std::optional<HttpService> service;
   HttpFront front(
-      FrontOptionsOf(options),
+      options.front,
       [&](FramedRequest request, HttpFront::Done done) {
         Lane& lane = HttpService::IsOperationsRequest(request.head) ? operations_lane : request_lane;
         lane.Submit(

@@ -10,6 +10,8 @@
 #include <optional>
 #include <string>
 
+#include "front_options.h"
+
 namespace vsplan::service {
 
 struct ServerOptions {
@@ -17,7 +19,6 @@ struct ServerOptions {
   int port = 8080;
   int threads = 64;  // the request lane: requests answered at once (most wait for a worker)
   int workers = 1;   // planning worker processes; the default is the number of cores
-  std::size_t max_body_bytes = 1 << 20;
   std::size_t plan_store_size = 1000;
   std::size_t plan_store_bytes = 256u << 20;
   double request_timeout_ms = 10000.0;
@@ -26,16 +27,8 @@ struct ServerOptions {
   double max_plan_time_ms = 2000.0;
   int max_queued_plans = 32;  // plan requests waiting for a worker before 503 overloaded
   std::size_t worker_memory_bytes = 1ull << 30;
-  // Connections (http_front.h).
-  int max_connections = 1024;
-  double header_timeout_ms = 10000.0;
-  double body_timeout_ms = 30000.0;
-  double keep_alive_timeout_ms = 5000.0;
-  double write_timeout_ms = 30000.0;
-  int max_requests_per_connection = 1000;
-  std::size_t max_header_bytes = 32768;
-  std::size_t max_header_fields = 100;
-  double drain_timeout_ms = 15000.0;
+  // Connections and request framing (body and head sizes, timeouts, drain).
+  FrontOptions front;
   // Access (access_control.h).
   std::string api_token;  // "" = no authentication
   double rate_limit_rps = 0.0;
