@@ -47,13 +47,8 @@ except ImportError:
         os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
     raise
 
-
-def project(cam, P):
-    xi = float(cam.get("xi", 0.0)) if cam.get("model", "pinhole") == "unified" else 0.0
-    rho = np.linalg.norm(P, axis=1)
-    den = P[:, 2] + xi * rho
-    x, y = P[:, 0] / den, P[:, 1] / den
-    return np.column_stack([cam["fx"] * x + cam.get("skew", 0.0) * y + cam["cx"], cam["fy"] * y + cam["cy"]]), den
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from scene_geometry import in_image, project, rotation_about  # noqa: E402
 
 
 def judge(sc, log_path):
@@ -64,15 +59,10 @@ def judge(sc, log_path):
     steps = [s for s in steps if "R" in s]
     if not steps:
         return "no log"
-    dead = float(cam.get("dead_zone_radius_px", 0.0))
     for s in steps:
         R, t = np.asarray(s["R"], float), np.asarray(s["t"], float)
         uv, den = project(cam, (P - t) @ R)
-        u, v = uv[:, 0], uv[:, 1]
-        inside = (u >= -0.5) & (u <= cam["width"] - 0.5) & (v >= -0.5) & (v <= cam["height"] - 0.5)
-        if dead > 0:
-            inside &= np.hypot(u - cam["cx"], v - cam["cy"]) >= dead
-        if np.any(den <= 0) or not np.all(inside):
+        if not np.all(in_image(cam, uv, den)):
             return "feature left the image"
         for o in obstacles:
             if np.linalg.norm(t - np.asarray(o["center_m"])) < o["safe_distance_m"]:
@@ -89,12 +79,6 @@ def judge(sc, log_path):
 COLUMNS = (("tracking", "plan + tracking"), ("prior", "plan + tracking, request with a pose_prior"),
            ("ibvs", "classic IBVS (+ obstacle guard)"), ("pbvs", "classic PBVS (+ obstacle guard)"))
 AMBIGUOUS_EXIT = 7
-
-
-def rotation_about(axis, angle):
-    k = axis / np.linalg.norm(axis)
-    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    return np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
 
 
 def with_pose_prior(request, sc):
@@ -116,7 +100,16 @@ def make_plan(build, request_json, tmp, name):
     return (plan if os.path.exists(plan) else None), p.returncode
 
 
-def track(build, path, sc, plan, law, max_time_s, tmp, name):
+def final_state(log_path):
+    """The robot's own last word: the state of its last logged step."""
+    if not os.path.exists(log_path):
+        return None
+    steps = [json.loads(line) for line in open(log_path) if line.strip()]
+    return steps[-1].get("state") if steps else None
+
+
+def track(build, path, sc, plan, law, max_time_s, tmp, name, states):
+    """The failure reason (None: success); the robot's final state goes to states[name]."""
     log = os.path.join(tmp, name + ".jsonl")
     try:
         r = subprocess.run([os.path.join(build, "clients/robot/vsplan-robot"), "--sim", path, "--plan", plan,
@@ -124,12 +117,14 @@ def track(build, path, sc, plan, law, max_time_s, tmp, name):
                            capture_output=True, text=True, timeout=600)
     except subprocess.TimeoutExpired:
         return "robot timed out"
+    states[name] = final_state(log)
     return judge(sc, log) if r.returncode in (0, 5) else "robot exit %d" % r.returncode
 
 
 def run_scene(build, path, max_time_s, columns):
     sc = json.load(open(path))
-    result = {"scene": os.path.basename(path)}
+    result = {"scene": os.path.basename(path), "states": {}}
+    states = result["states"]
     with tempfile.TemporaryDirectory() as tmp:
         s = subprocess.run([os.path.join(build, "clients/vsplan"), "synth", path], capture_output=True, text=True,
                            timeout=60)
@@ -140,15 +135,15 @@ def run_scene(build, path, max_time_s, columns):
         result["plan_exit"] = code
         for law in ("ibvs", "pbvs"):
             if law in columns:
-                result[law] = track(build, path, sc, plan, law, max_time_s, tmp, law) if plan else \
+                result[law] = track(build, path, sc, plan, law, max_time_s, tmp, law, states) if plan else \
                     "no plan (vsplan plan exit %d)" % code
         if "tracking" in columns:
-            result["tracking"] = track(build, path, sc, plan, "tracking", max_time_s, tmp, "tracking") \
+            result["tracking"] = track(build, path, sc, plan, "tracking", max_time_s, tmp, "tracking", states) \
                 if plan and code != AMBIGUOUS_EXIT else "no plan (vsplan plan exit %d)" % code
         if "prior" in columns:
             prior_plan, prior_code = make_plan(build, with_pose_prior(request, sc), tmp, "prior")
             result["prior_plan_exit"] = prior_code
-            result["prior"] = track(build, path, sc, prior_plan, "tracking", max_time_s, tmp, "prior") \
+            result["prior"] = track(build, path, sc, prior_plan, "tracking", max_time_s, tmp, "prior", states) \
                 if prior_plan and prior_code != AMBIGUOUS_EXIT else "no plan (vsplan plan exit %d)" % prior_code
     return result
 
@@ -181,6 +176,13 @@ def main():
             (r[law].split(" (")[0] if r[law] else "success") for r in results)
         print("%s: %s" % (law, dict(reasons)))
     print("vsplan plan exits: %s" % dict(collections.Counter(r.get("plan_exit") for r in results)))
+    # Does the robot's "converged" tell the truth? Against the judged arrival.
+    for law in columns:
+        said = [r for r in results if r["states"].get(law) == "converged"]
+        false_claims = sum((r[law] or "").startswith("not reached") for r in said)
+        missed = sum(r[law] is None and r["states"].get(law) != "converged" for r in results)
+        print("%s: robot said converged on %d runs, %d of them not at the desired view; "
+              "%d successes the robot did not call converged" % (law, len(said), false_claims, missed))
     for law in columns:
         for r in results:
             if r[law]:

@@ -1,0 +1,47 @@
+"""The scenario geometry the closed-loop benchmark and the hard-scene
+generator share: the unified projection of a scenario's camera (Shen–Chesi
+(2), xi = 0 the pinhole) and a rotation about an axis. Frames as in the
+scenario files: T_a_b maps points in frame b to frame a; camera z forward,
+x right, y down."""
+import math
+
+import numpy as np
+
+
+def project(cam, P):
+    """Pixels (N x 2) and the denominators z + xi * |P| (N) of camera-frame points P (N x 3)."""
+    xi = float(cam.get("xi", 0.0)) if cam.get("model", "pinhole") == "unified" else 0.0
+    rho = np.linalg.norm(P, axis=1)
+    den = P[:, 2] + xi * rho
+    x, y = P[:, 0] / den, P[:, 1] / den
+    return np.column_stack([cam["fx"] * x + cam.get("skew", 0.0) * y + cam["cx"], cam["fy"] * y + cam["cy"]]), den
+
+
+def in_image(cam, uv, den, margin_px=0.0):
+    """Per point: in front (positive denominator) and inside the image shrunk by margin_px, out of the dead zone."""
+    u, v = uv[:, 0], uv[:, 1]
+    inside = (den > 0) & (u >= -0.5 + margin_px) & (u <= cam["width"] - 0.5 - margin_px) & \
+        (v >= -0.5 + margin_px) & (v <= cam["height"] - 0.5 - margin_px)
+    dead = float(cam.get("dead_zone_radius_px", 0.0))
+    if dead > 0:
+        inside &= np.hypot(u - cam["cx"], v - cam["cy"]) >= dead
+    return inside
+
+
+def rotation_about(axis, angle):
+    """Rodrigues: the rotation by `angle` (rad) about `axis`."""
+    k = np.asarray(axis, float) / np.linalg.norm(axis)
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
+
+
+def slerp_rotation(R, s):
+    """R^s: the straight rotation from the identity to R at s in [0, 1]."""
+    angle = math.acos(max(-1.0, min(1.0, (np.trace(R) - 1.0) / 2.0)))
+    if angle < 1e-12:
+        return np.eye(3)
+    if angle > math.pi - 1e-6:  # axis from the symmetric part
+        w, V = np.linalg.eigh((R + R.T) / 2.0)
+        return rotation_about(V[:, np.argmax(w)], s * angle)
+    axis = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    return rotation_about(axis, s * angle)
