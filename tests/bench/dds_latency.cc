@@ -8,7 +8,8 @@
 // every reference with a RobotFeedback carrying its seq (reliable, the
 // contract's feedback QoS). Run with tests/bench/dds_latency.sh, which runs
 // ddsperf ping/pong beside it.
-//   vsplan_dds_latency sub DOMAIN COUNT RATE_HZ    prints {"p50_us", "p90_us", "p99_us", "max_us", "count"}
+//   vsplan_dds_latency sub DOMAIN COUNT RATE_HZ    prints {"p50_us", "p90_us", "p99_us", "max_us", "count",
+//                                                 "per_second_median_p50_us", "per_second_median_p99_us"}
 //   vsplan_dds_latency pub DOMAIN COUNT RATE_HZ
 //   vsplan_dds_latency pong DOMAIN COUNT RATE_HZ
 //   vsplan_dds_latency ping DOMAIN COUNT RATE_HZ   prints the one-way (half round trip) percentiles
@@ -43,12 +44,25 @@ double Percentile(std::vector<double> values, double q) {
   return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1))];
 }
 
+// The median over one-second windows (rate_hz samples each) of the window's
+// q-quantile: the statistic ddsperf prints (a line per second) and
+// dds_latency.sh reduces the same way, so the two compare like with like.
+double MedianOfPerSecond(const std::vector<double>& values, double rate_hz, double q) {
+  const std::size_t window = std::max<std::size_t>(1, static_cast<std::size_t>(rate_hz + 0.5));
+  std::vector<double> per_second;
+  for (std::size_t begin = 0; begin + window <= values.size(); begin += window)
+    per_second.push_back(Percentile({values.begin() + begin, values.begin() + begin + window}, q));
+  return per_second.empty() ? Percentile(values, q) : Percentile(per_second, 0.5);
+}
+
 void PrintPercentiles(double rate_hz, const std::vector<double>& latencies_us, const char* what) {
   std::printf(
       "{\"rate_hz\": %.0f, \"measure\": \"%s\", \"count\": %zu, \"p50_us\": %.1f, \"p90_us\": %.1f, "
-      "\"p99_us\": %.1f, \"max_us\": %.1f}\n",
+      "\"p99_us\": %.1f, \"max_us\": %.1f, \"per_second_median_p50_us\": %.1f, "
+      "\"per_second_median_p99_us\": %.1f}\n",
       rate_hz, what, latencies_us.size(), Percentile(latencies_us, 0.5), Percentile(latencies_us, 0.9),
-      Percentile(latencies_us, 0.99), Percentile(latencies_us, 1.0));
+      Percentile(latencies_us, 0.99), Percentile(latencies_us, 1.0), MedianOfPerSecond(latencies_us, rate_hz, 0.5),
+      MedianOfPerSecond(latencies_us, rate_hz, 0.99));
 }
 
 int Subscribe(const vsplan::dds::Participant& participant, int count, double rate_hz) {
@@ -58,8 +72,12 @@ int Subscribe(const vsplan::dds::Participant& participant, int count, double rat
   std::vector<double> latencies_us;
   int received = 0;
   while (received < count + kWarmup) {
-    auto ready = reader.value().WaitForData(30.0);
-    if (!ready.ok() || !ready.value())
+    auto ready = reader.value().WaitForData(received > 0 ? 1.0 : 30.0);
+    if (!ready.ok()) return 6;
+    // Keep-last-1 references may be overwritten before they are taken on a
+    // loaded host: once the publisher is gone, the ones received are the run.
+    if (!ready.value() && received > kWarmup && reader.value().MatchedWriters() == 0) break;
+    if (!ready.value())
       return std::fprintf(stderr, "no data for 30 s (%d writers matched, %u incompatible)\n",
                           reader.value().MatchedWriters(), reader.value().RequestedIncompatibleQosTotal()),
              6;
