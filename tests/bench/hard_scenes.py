@@ -30,15 +30,9 @@ import math
 import os
 import sys
 
-try:
-    import numpy as np
-except ImportError:
-    if os.path.realpath(sys.executable) != "/usr/bin/python3" and os.path.exists("/usr/bin/python3"):
-        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
-    raise
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_geometry import in_image, project, rotation_about, slerp_rotation  # noqa: E402
+from scene_geometry import in_image, project, rotation_about, slerp_rotation  # noqa: E402 (re-runs with Debian's python when numpy is missing)
+import numpy as np  # noqa: E402
 
 WIDTH, HEIGHT = 640, 480
 

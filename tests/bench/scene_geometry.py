@@ -4,8 +4,15 @@ generator share: the unified projection of a scenario's camera (Shen–Chesi
 scenario files: T_a_b maps points in frame b to frame a; camera z forward,
 x right, y down."""
 import math
+import os
+import sys
 
-import numpy as np
+try:
+    import numpy as np
+except ImportError:  # a virtualenv's python without numpy: rerun the script with Debian's
+    if os.path.realpath(sys.executable) != "/usr/bin/python3" and os.path.exists("/usr/bin/python3"):
+        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
+    raise
 
 
 def project(cam, P):
