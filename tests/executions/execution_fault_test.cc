@@ -72,6 +72,36 @@ struct Running {
   std::string execution_id;
 };
 
+// A plan of the scenario, POSTed, and an execution of it on `robot_id`.
+HttpAnswer PlanAndExecute(Server& server, const std::string& robot_id, nlohmann::json execution = {}) {
+  const HttpAnswer plan = server.Request("POST", "/v1/plans", SynthRequest(robot_test::ScenarioPath(kScenario)));
+  EXPECT_EQ(plan.status, 201);
+  if (plan.status != 201) return plan;
+  execution["robot_id"] = robot_id;
+  return server.Request("POST", "/v1/plans/" + plan.body["id"].get<std::string>() + "/executions", execution.dump());
+}
+
+// The robot's first feedback in `state` at zero twist.
+std::optional<dds::RobotFeedbackMessage> FirstStop(FeedbackTap& tap, const std::string& robot_id, RobotState state,
+                                                   double timeout_s) {
+  return tap.First(
+      [&](const dds::RobotFeedbackMessage& f) { return f.robot_id == robot_id && f.state == state && f.twist.IsZero(); },
+      timeout_s);
+}
+
+// Whether the robot commands a non-zero twist within timeout_s.
+bool MovesWithin(FeedbackTap& tap, const std::string& robot_id, double timeout_s) {
+  return tap
+      .First([&](const dds::RobotFeedbackMessage& f) { return f.robot_id == robot_id && !f.twist.IsZero(); },
+             timeout_s)
+      .has_value();
+}
+
+void StopCleanly(robot_test::ChildProcess& robot) {
+  robot.Signal(SIGTERM);
+  EXPECT_EQ(robot.Wait(10.0), std::optional<int>(0));
+}
+
 // Server, robot, a plan and its execution, tracking with w past 0.05.
 void StartTracking(std::uint32_t domain_id, const std::filesystem::path& log, Running* run) {
   run->robot_id = "fault-" + std::to_string(domain_id);
@@ -79,12 +109,7 @@ void StartTracking(std::uint32_t domain_id, const std::filesystem::path& log, Ru
   ASSERT_TRUE(run->server.has_value());
   run->robot = StartRobot(robot_test::ScenarioPath(kScenario), run->robot_id, domain_id, log);
   ASSERT_TRUE(run->robot.has_value());
-  const HttpAnswer plan =
-      run->server->Request("POST", "/v1/plans", SynthRequest(robot_test::ScenarioPath(kScenario)));
-  ASSERT_EQ(plan.status, 201);
-  const nlohmann::json body = {{"robot_id", run->robot_id}, {"timeout_s", 60}, {"lambda1", 0.3}};
-  const HttpAnswer started =
-      run->server->Request("POST", "/v1/plans/" + plan.body["id"].get<std::string>() + "/executions", body.dump());
+  const HttpAnswer started = PlanAndExecute(*run->server, run->robot_id, {{"timeout_s", 60}, {"lambda1", 0.3}});
   ASSERT_EQ(started.status, 202) << started.text;
   run->execution_id = started.body["id"];
   const auto start = std::chrono::steady_clock::now();
@@ -110,11 +135,7 @@ TEST(ExecutionFaults, ServerKilledMidExecutionStopsTheRobotWithinItsWatchdog) {
   tap.Drain();
   const std::int64_t killed_ns = dds::NowNs();
   run.server->process().Signal(SIGKILL);
-  const auto stopped = tap.First(
-      [&](const dds::RobotFeedbackMessage& f) {
-        return f.robot_id == run.robot_id && f.state == RobotState::kWatchdog && f.twist.IsZero();
-      },
-      5.0);
+  const auto stopped = FirstStop(tap, run.robot_id, RobotState::kWatchdog, 5.0);
   ASSERT_TRUE(stopped.has_value());
   const double after_ms = MillisecondsSince(stopped->stamp_ns, killed_ns);
   std::printf("server killed: robot at zero twist in watchdog %.1f ms after the kill (watchdog %.0f ms)\n", after_ms,
@@ -126,11 +147,8 @@ TEST(ExecutionFaults, ServerKilledMidExecutionStopsTheRobotWithinItsWatchdog) {
   // within the watchdog of it, plus the feedback's delivery.
   EXPECT_LE(after_ms, kWatchdogS * 1e3 + 5.0);  // + delivery and scheduling
   // It stays stopped.
-  const auto moving = tap.First(
-      [&](const dds::RobotFeedbackMessage& f) { return f.robot_id == run.robot_id && !f.twist.IsZero(); }, 0.5);
-  EXPECT_FALSE(moving.has_value());
-  run.robot->Signal(SIGTERM);
-  EXPECT_EQ(run.robot->Wait(10.0), std::optional<int>(0));
+  EXPECT_FALSE(MovesWithin(tap, run.robot_id, 0.5));
+  StopCleanly(*run.robot);
 }
 
 TEST(ExecutionFaults, RestartedRobotIsReportedLostAndNeverMovesOnTheOldExecution) {
@@ -164,18 +182,13 @@ TEST(ExecutionFaults, RestartedRobotIsReportedLostAndNeverMovesOnTheOldExecution
       1.5);
   EXPECT_FALSE(moved.has_value()) << "the restarted robot reported " << RobotStateName(moved->state);
   EXPECT_GT(samples, 50);
-  second->Signal(SIGTERM);
-  EXPECT_EQ(second->Wait(10.0), std::optional<int>(0));
+  StopCleanly(*second);
   for (const robot_test::LoggedStep& step : robot_test::ReadLog(second_log)) {
     EXPECT_TRUE(step.linear_mps.isZero(0.0) && step.angular_radps.isZero(0.0));
     EXPECT_TRUE(step.t_initial_camera.isZero(0.0));
   }
   // The robot is free for a new execution at once.
-  const HttpAnswer plan = run.server->Request("POST", "/v1/plans", SynthRequest(robot_test::ScenarioPath(kScenario)));
-  ASSERT_EQ(plan.status, 201);
-  const HttpAnswer again = run.server->Request(
-      "POST", "/v1/plans/" + plan.body["id"].get<std::string>() + "/executions",
-      nlohmann::json({{"robot_id", run.robot_id}}).dump());
+  const HttpAnswer again = PlanAndExecute(*run.server, run.robot_id);
   EXPECT_EQ(again.status, 202) << again.text;
 }
 
@@ -186,11 +199,7 @@ TEST(ExecutionFaults, CancelStopsTheRobotWithinOnePeriodAndABusyRobotIs409) {
   Running run;
   StartTracking(kDomain, directory / "robot.jsonl", &run);
   if (HasFatalFailure()) return;
-  const HttpAnswer plan = run.server->Request("POST", "/v1/plans", SynthRequest(robot_test::ScenarioPath(kScenario)));
-  ASSERT_EQ(plan.status, 201);
-  const HttpAnswer busy = run.server->Request("POST",
-                                              "/v1/plans/" + plan.body["id"].get<std::string>() + "/executions",
-                                              nlohmann::json({{"robot_id", run.robot_id}}).dump());
+  const HttpAnswer busy = PlanAndExecute(*run.server, run.robot_id);
   EXPECT_EQ(busy.status, 409);
   EXPECT_EQ(busy.body.value("code", ""), "robot_busy");
   EXPECT_EQ(busy.body.value("execution_id", ""), run.execution_id);
@@ -199,11 +208,7 @@ TEST(ExecutionFaults, CancelStopsTheRobotWithinOnePeriodAndABusyRobotIs409) {
   const HttpAnswer cancelled = run.server->Request("POST", "/v1/executions/" + run.execution_id + "/cancel");
   EXPECT_EQ(cancelled.status, 200);
   EXPECT_EQ(cancelled.body.value("state", ""), "aborted");
-  const auto stopped = tap.First(
-      [&](const dds::RobotFeedbackMessage& f) {
-        return f.robot_id == run.robot_id && f.state == RobotState::kAborted && f.twist.IsZero();
-      },
-      2.0);
+  const auto stopped = FirstStop(tap, run.robot_id, RobotState::kAborted, 2.0);
   ASSERT_TRUE(stopped.has_value());
   const double after_ms = MillisecondsSince(stopped->stamp_ns, cancelled_ns);
   std::printf("cancel: robot at zero twist, aborted, %.1f ms after the request (period %.0f ms)\n", after_ms,
@@ -211,11 +216,8 @@ TEST(ExecutionFaults, CancelStopsTheRobotWithinOnePeriodAndABusyRobotIs409) {
   RecordProperty("zero_twist_after_cancel_ms", std::to_string(after_ms));
   // One period, plus the HTTP round trip and DDS delivery (a few ms).
   EXPECT_LE(after_ms, kRobotPeriodS * 1e3 + 5.0);
-  const auto moving = tap.First(
-      [&](const dds::RobotFeedbackMessage& f) { return f.robot_id == run.robot_id && !f.twist.IsZero(); }, 0.5);
-  EXPECT_FALSE(moving.has_value());
-  run.robot->Signal(SIGTERM);
-  EXPECT_EQ(run.robot->Wait(10.0), std::optional<int>(0));
+  EXPECT_FALSE(MovesWithin(tap, run.robot_id, 0.5));
+  StopCleanly(*run.robot);
 }
 
 }  // namespace
