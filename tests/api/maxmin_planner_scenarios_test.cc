@@ -4,31 +4,14 @@
 
 #include <gtest/gtest.h>
 
-#include "api_test_support.h"
-#include "vsplan/api/plan_conversion.h"
-#include "vsplan/api/scenario_codec.h"
+#include "scenario_planning.h"
 #include "vsplan/core/certify/constraint_atoms.h"
-#include "vsplan/core/planners/estimate_and_plan.h"
 
 namespace vsplan::api {
 namespace {
 
-struct Planned {
-  Scenario scenario;
-  PlanningRun run;
-};
-
-Planned PlanScenario(const std::string& name, PlannerMethod method = PlannerMethod::kMaxMin) {
-  ApiResult<Scenario> scenario = ParseScenario(test_support::ReadTextFile(test_support::ScenarioPath(name)));
-  EXPECT_TRUE(scenario.ok());
-  Result<PlanRequest> request = RenderPlanRequest(scenario.value());
-  EXPECT_TRUE(request.ok());
-  PlannerOptions options = ToPlannerOptions(request->planner);
-  options.method = method;
-  Result<PlanningRun> run = EstimateAndPlan(request->problem, ToPlanConstraints(request->constraints), options);
-  EXPECT_TRUE(run.ok()) << (run.ok() ? "" : run.error().message);
-  return {std::move(scenario).value(), run.ok() ? std::move(run).value() : PlanningRun{}};
-}
+using test_support::PlanScenario;
+using Planned = test_support::PlannedScenario;
 
 class MaxMinOnScenario : public ::testing::TestWithParam<const char*> {};
 

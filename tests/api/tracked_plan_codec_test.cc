@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api_test_support.h"
+#include "scenario_planning.h"
 #include "vsplan/api/plan_codec.h"
 #include "vsplan/api/plan_conversion.h"
 #include "vsplan/api/scenario_codec.h"
@@ -24,15 +25,8 @@ constexpr double kPixelAgreementPx = 1e-8;
 constexpr double kVirtualAgreement = 1e-10;
 
 nlohmann::json PlanJson(const std::string& name, PlannerMethod method) {
-  ApiResult<Scenario> scenario = ParseScenario(test_support::ReadTextFile(test_support::ScenarioPath(name)));
-  EXPECT_TRUE(scenario.ok());
-  Result<PlanRequest> request = RenderPlanRequest(scenario.value());
-  EXPECT_TRUE(request.ok());
-  PlannerOptions options = ToPlannerOptions(request->planner);
-  options.method = method;
-  Result<PlanningRun> run = EstimateAndPlan(request->problem, ToPlanConstraints(request->constraints), options);
-  EXPECT_TRUE(run.ok());
-  return run.ok() ? EncodePlan(run.value()) : nlohmann::json();
+  const test_support::PlannedScenario planned = test_support::PlanScenario(name, method);
+  return planned.run.plan.path || planned.run.plan.motion ? EncodePlan(planned.run) : nlohmann::json();
 }
 
 void ExpectFeaturesMatchTrajectories(const nlohmann::json& json, const TrackedPlan& plan) {
