@@ -22,4 +22,8 @@ add_subdirectory(visp_peer)
 if(TARGET vsplan_dds)
   add_executable(vsplan_dds_latency dds_latency.cc)
   target_link_libraries(vsplan_dds_latency PRIVATE vsplan::dds vsplan_warnings)
+  # The same samples, QoS and loop through Cyclone's C API alone: what the C++ layer costs.
+  find_package(CycloneDDS 0.10 REQUIRED)
+  add_executable(vsplan_dds_latency_raw dds_latency_raw.c)
+  target_link_libraries(vsplan_dds_latency_raw PRIVATE vsplan_dds_idl CycloneDDS::ddsc)
 endif()

@@ -6,12 +6,14 @@
 # (reliable, keep last 1, 128-byte KS samples, waitset; half its round trip)
 # in the same run, at 1 kHz and at the robot's 100 Hz. Loopback only: the
 # tools apply deploy/cyclonedds-loopback.xml (ours in code, ddsperf through
-# CYCLONEDDS_URI); domains 90-93 and 100-102.
+# CYCLONEDDS_URI); domains 90-95 and 100-105. vsplan_dds_latency_raw sends the
+# same samples through Cyclone's C API alone (what vsplan's C++ layer costs).
 #   bash tests/bench/dds_latency.sh [BUILD_DIR]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${1:-$root/build}"
 bench="$build/tests/bench/vsplan_dds_latency"
+raw="$build/tests/bench/vsplan_dds_latency_raw"
 export CYCLONEDDS_URI="file://$root/deploy/cyclonedds-loopback.xml"
 
 run_vsplan() {  # domain count rate
@@ -26,6 +28,15 @@ run_vsplan() {  # domain count rate
   sleep 0.3
   echo "vsplan TrackingReference at $3 Hz: $("$bench" ping "$(( $1 + 10 ))" "$2" "$3")"
   wait "$pong"
+}
+
+run_raw() {  # domain count rate: the same samples through Cyclone's C API alone
+  "$raw" sub "$1" "$2" "$3" > "$tmp/raw.json" &
+  local sub=$!
+  sleep 0.3
+  "$raw" pub "$1" "$2" "$3"
+  wait "$sub"
+  echo "raw C TrackingReference at $3 Hz: $(cat "$tmp/raw.json")"
 }
 
 run_ddsperf() {  # domain seconds rate
@@ -50,6 +61,8 @@ PY
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 run_vsplan 90 5000 1000
+run_raw 94 5000 1000
 run_ddsperf 91 5 1000
 run_vsplan 92 1000 100
+run_raw 95 1000 100
 run_ddsperf 93 10 100
