@@ -105,12 +105,16 @@ std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, cons
   if (pairs.size() < static_cast<size_t>(kMinCorrespondencesEssential)) return std::nullopt;
   // With few points the draws repeat samples (nine points have nine
   // eight-point samples), within and across the loose and the tight RANSAC
-  // below, and LO-RANSAC's refit on all of them recurs: each distinct
-  // sample is solved once (the solver is pure, results are unchanged).
+  // below, and LO-RANSAC's refit on all of them recurs: each distinct set
+  // of correspondences is solved once, in increasing index order (the
+  // eight-point fit depends on the set, not on the order drawn; on nine
+  // points 50 draws were 10 sets).
   std::map<std::vector<int>, std::vector<Eigen::Matrix3d>> solved;
   const auto fit = [&](const std::vector<int>& indices) -> const std::vector<Eigen::Matrix3d>& {
-    auto [it, inserted] = solved.try_emplace(indices);
-    if (inserted) it->second = EightPointEssential(pairs, indices, c.initial, c.desired);
+    std::vector<int> set = indices;
+    std::sort(set.begin(), set.end());
+    auto [it, inserted] = solved.try_emplace(std::move(set));
+    if (inserted) it->second = EightPointEssential(pairs, it->first, c.initial, c.desired);
     return it->second;
   };
   const auto residual = [&](const Eigen::Matrix3d& E, int i) { return EssentialSampsonErrorPx(E, pairs[i]); };
