@@ -54,6 +54,12 @@ constexpr double kSameMinimumSigmas = 1.0;
 // A prior is consistent with the estimate when its share of the cost is
 // below the chi-square quantile of its dimension at this tail (3 sigma).
 constexpr double kPriorConsistencyTail = 2.7e-3;
+// Normalized costs are compared at this resolution: Levenberg–Marquardt
+// stops at a relative decrease of 1e-9, so finer differences are rounding,
+// not evidence. An exactly determined fit (four points of a plane) has
+// several minima of cost ~1e-27 each; without a resolution the last bits of
+// the arithmetic chose among them.
+constexpr double kCostResolution = 1e-9;
 // A plane's hypotheses are finally refined with free points (the general
 // structure, started at each) when there are this many correspondences: a
 // calibration error bends what the pixels show of a plane, which points on
@@ -351,9 +357,11 @@ struct Hypotheses {
 // every one the data and the prior do not reject.
 Hypotheses CompareHypotheses(const std::vector<const Candidate*>& minima, const Context& context) {
   const double threshold = 2.0 * std::log(kAmbiguityLikelihoodRatio);
+  // Ties at kCostResolution keep the order of the starts.
+  const auto resolved = [](const Candidate* candidate) { return std::floor(candidate->Cost() / kCostResolution); };
   std::vector<const Candidate*> by_total = minima;
   std::stable_sort(by_total.begin(), by_total.end(),
-                   [](const Candidate* a, const Candidate* b) { return a->Cost() < b->Cost(); });
+                   [&](const Candidate* a, const Candidate* b) { return resolved(a) < resolved(b); });
   double best_data = HUGE_VAL;
   for (const Candidate* candidate : by_total) best_data = std::min(best_data, candidate->data_cost);
   const double best_total = by_total.front()->Cost();
