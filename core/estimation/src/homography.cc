@@ -24,6 +24,56 @@ Eigen::Matrix3d NormalizeHomography(const Eigen::Matrix3d& H, const std::vector<
   return sign * H / middle;
 }
 
+// The rows of a x (H' b) = 0 for one correspondence (H' row-major) and
+// the conditioned initial bearing a: the three rows are dependent,
+// a_x r_0 + a_y r_1 + a_z r_2 = 0 (rank 2).
+struct DltRows {
+  Eigen::Matrix<double, 3, 9> rows;
+  Eigen::Vector3d a;
+};
+
+DltRows DltRowsOf(const Eigen::Vector3d& a, const Eigen::Vector3d& b_column) {
+  const Eigen::RowVector3d b = b_column.transpose();
+  DltRows dlt{Eigen::Matrix<double, 3, 9>::Zero(), a};
+  dlt.rows.block<1, 3>(0, 3) = -a.z() * b;
+  dlt.rows.block<1, 3>(0, 6) = a.y() * b;
+  dlt.rows.block<1, 3>(1, 0) = a.z() * b;
+  dlt.rows.block<1, 3>(1, 6) = -a.x() * b;
+  dlt.rows.block<1, 3>(2, 0) = -a.y() * b;
+  dlt.rows.block<1, 3>(2, 3) = a.x() * b;
+  return dlt;
+}
+
+// Four correspondences: the exact null vector of the 8 x 9 system left
+// when each drops its row of largest weight |a_k| (the one the other two
+// determine), the last column of Q in the QR factorization of the system's
+// transpose (Golub & Van Loan 2013 §5.2: the columns of Q past the rank
+// span the null space). Cheaper than an eigendecomposition of the normal
+// matrix, and without squaring its condition number.
+Eigen::Matrix<double, 9, 1> MinimalNullVector(const std::vector<DltRows>& rows) {
+  Eigen::Matrix<double, 9, 8> transposed;
+  for (int k = 0; k < 4; ++k) {
+    int dependent = 0;
+    rows[k].a.cwiseAbs().maxCoeff(&dependent);
+    int column = 2 * k;
+    for (int r = 0; r < 3; ++r) {
+      if (r != dependent) transposed.col(column++) = rows[k].rows.row(r).transpose();
+    }
+  }
+  const Eigen::HouseholderQR<Eigen::Matrix<double, 9, 8>> qr(transposed);
+  return qr.householderQ() * Eigen::Matrix<double, 9, 1>::Unit(8);
+}
+
+// More correspondences: the least eigenvector of the 9x9 normal matrix
+// (the same null vector as the 3n x 9 system in least squares, O(n) to
+// build).
+Eigen::Matrix<double, 9, 1> LeastSquaresNullVector(const std::vector<DltRows>& rows) {
+  Eigen::Matrix<double, 9, 9> normal = Eigen::Matrix<double, 9, 9>::Zero();
+  for (const DltRows& dlt : rows) normal.noalias() += dlt.rows.transpose() * dlt.rows;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eigen(normal);
+  return eigen.eigenvectors().col(0);
+}
+
 }  // namespace
 
 std::vector<Eigen::Matrix3d> DltHomography(const std::vector<BearingPair>& pairs, const std::vector<int>& indices,
@@ -31,24 +81,14 @@ std::vector<Eigen::Matrix3d> DltHomography(const std::vector<BearingPair>& pairs
                                            const Eigen::Matrix3d& conditioning_desired) {
   const int n = static_cast<int>(indices.size());
   if (n < 4) return {};
-  // a x (H' b) = 0, three rows per point (rank 2), H' row-major.
-  // Accumulated as the 9x9 normal matrix (same null vector, O(n)).
-  Eigen::Matrix<double, 9, 9> normal = Eigen::Matrix<double, 9, 9>::Zero();
-  for (int k = 0; k < n; ++k) {
-    const BearingPair& pair = pairs[indices[k]];
-    const Eigen::Vector3d a = (conditioning_initial * pair.initial).normalized();
-    const Eigen::RowVector3d b = (conditioning_desired * pair.desired).normalized().transpose();
-    Eigen::Matrix<double, 3, 9> rows = Eigen::Matrix<double, 3, 9>::Zero();
-    rows.block<1, 3>(0, 3) = -a.z() * b;
-    rows.block<1, 3>(0, 6) = a.y() * b;
-    rows.block<1, 3>(1, 0) = a.z() * b;
-    rows.block<1, 3>(1, 6) = -a.x() * b;
-    rows.block<1, 3>(2, 0) = -a.y() * b;
-    rows.block<1, 3>(2, 3) = a.x() * b;
-    normal.noalias() += rows.transpose() * rows;
+  std::vector<DltRows> rows;
+  rows.reserve(indices.size());
+  for (int index : indices) {
+    const BearingPair& pair = pairs[index];
+    rows.push_back(DltRowsOf((conditioning_initial * pair.initial).normalized(),
+                             (conditioning_desired * pair.desired).normalized()));
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eigen(normal);
-  const Eigen::Matrix<double, 9, 1> h = eigen.eigenvectors().col(0);
+  const Eigen::Matrix<double, 9, 1> h = n == 4 ? MinimalNullVector(rows) : LeastSquaresNullVector(rows);
   Eigen::Matrix3d H_conditioned;
   H_conditioned << h(0), h(1), h(2), h(3), h(4), h(5), h(6), h(7), h(8);
   const Eigen::Matrix3d H = conditioning_initial.inverse() * H_conditioned * conditioning_desired;
