@@ -37,21 +37,26 @@ constexpr double kLinearThresholdFactor = 2.5;
 constexpr int kMinRedundantPoints = 24;
 constexpr double kStrongInlierShare = 0.9;
 
-// RANSAC (with its local least-squares refits), then the hypotheses of
-// another solver, if any, compete on the same MSAC score.
+// RANSAC (with its local least-squares refits) at `threshold`. A fit is
+// only used with at least kMinInlierShare inliers, so draws beyond those
+// that find such a model with the requested confidence are wasted.
 template <class Fit, class Residual>
-std::optional<ModelFit> FitModel(EstimationMethod method, int sample_size, const std::vector<BearingPair>& pairs,
-                                 const Fit& fit, const Residual& residual, double threshold,
-                                 const EstimationOptions& options,
-                                 const std::vector<Eigen::Matrix3d>& other_hypotheses = {}) {
-  const int n = static_cast<int>(pairs.size());
-  // A fit is only used with at least kMinInlierShare inliers, so draws beyond
-  // those that find such a model with the requested confidence are wasted.
+std::optional<Eigen::Matrix3d> RansacModel(int sample_size, int n, const Fit& fit, const Residual& residual,
+                                           double threshold, const EstimationOptions& options) {
   RansacOptions ransac_options = ToRansacOptions(options, threshold);
   ransac_options.max_iterations = std::min(
       ransac_options.max_iterations, RansacIterationsNeeded(kMinInlierShare, sample_size, options.ransac_confidence));
   const auto ransac = Ransac<Eigen::Matrix3d>(n, sample_size, fit, residual, ransac_options, options.deadline);
   if (!ransac) return std::nullopt;
+  return ransac->model;
+}
+
+// Hypotheses of one model (RANSAC's first, then those of other solvers)
+// ranked on the MSAC score at `threshold`: the best, with the distinct
+// runners-up that keep enough inliers.
+template <class Residual>
+ModelFit RankHypotheses(EstimationMethod method, int sample_size, int n, const Residual& residual, double threshold,
+                        const std::vector<Eigen::Matrix3d>& hypotheses) {
   const auto evaluate = [&](const Eigen::Matrix3d& matrix) {
     ModelFit candidate;
     candidate.method = method;
@@ -66,8 +71,8 @@ std::optional<ModelFit> FitModel(EstimationMethod method, int sample_size, const
     }
     return candidate;
   };
-  std::vector<ModelFit> ranked = {evaluate(ransac->model)};
-  for (const Eigen::Matrix3d& hypothesis : other_hypotheses) ranked.push_back(evaluate(hypothesis));
+  std::vector<ModelFit> ranked;
+  for (const Eigen::Matrix3d& hypothesis : hypotheses) ranked.push_back(evaluate(hypothesis));
   std::stable_sort(ranked.begin(), ranked.end(), [](const ModelFit& a, const ModelFit& b) { return a.msac < b.msac; });
   ModelFit best = ranked.front();
   for (size_t k = 1; k < ranked.size() && static_cast<int>(best.runners_up.size()) + 1 < kMaxHypothesesPerModel;
@@ -80,6 +85,17 @@ std::optional<ModelFit> FitModel(EstimationMethod method, int sample_size, const
     }
   }
   return best;
+}
+
+// RANSAC's model alone, ranked.
+template <class Fit, class Residual>
+std::optional<ModelFit> FitModel(EstimationMethod method, int sample_size, const std::vector<BearingPair>& pairs,
+                                 const Fit& fit, const Residual& residual, double threshold,
+                                 const EstimationOptions& options) {
+  const int n = static_cast<int>(pairs.size());
+  const std::optional<Eigen::Matrix3d> model = RansacModel(sample_size, n, fit, residual, threshold, options);
+  if (!model) return std::nullopt;
+  return RankHypotheses(method, sample_size, n, residual, threshold, {*model});
 }
 
 struct Conditioning {
@@ -121,10 +137,14 @@ std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, cons
   // With many correspondences and nearly all inliers, the eight-point
   // least-squares fit is the answer's basin; the other hypotheses only cost.
   const int n = static_cast<int>(pairs.size());
-  std::optional<ModelFit> eight_point =
-      FitModel(EstimationMethod::kEssential, kMinCorrespondencesEssential, pairs, fit, residual, threshold, options);
-  if (eight_point && n >= kMinRedundantPoints && eight_point->num_inliers >= kStrongInlierShare * n &&
-      std::sqrt(eight_point->msac / n) < threshold / kLinearThresholdFactor) {
+  const std::optional<Eigen::Matrix3d> loose =
+      RansacModel(kMinCorrespondencesEssential, n, fit, residual, threshold, options);
+  if (!loose) return std::nullopt;
+  std::vector<Eigen::Matrix3d> hypotheses = {*loose};
+  const ModelFit eight_point =
+      RankHypotheses(EstimationMethod::kEssential, kMinCorrespondencesEssential, n, residual, threshold, hypotheses);
+  if (n >= kMinRedundantPoints && eight_point.num_inliers >= kStrongInlierShare * n &&
+      std::sqrt(eight_point.msac / n) < threshold / kLinearThresholdFactor) {
     return eight_point;
   }
   // Five-point RANSAC at the refined test's radius: at the loose threshold,
@@ -136,21 +156,22 @@ std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, cons
   const int five_point_draws =
       std::min(options.ransac_max_iterations, RansacIterationsNeeded(kMinInlierShare, 5, options.ransac_confidence));
   const bool out_of_time = options.deadline && std::chrono::steady_clock::now() >= *options.deadline;
-  std::vector<Eigen::Matrix3d> others;
-  if (!out_of_time) others = FivePointEssentialOpenCv(pairs, threshold / kLinearThresholdFactor, five_point_draws);
+  if (!out_of_time) {
+    for (const Eigen::Matrix3d& E :
+         FivePointEssentialOpenCv(pairs, threshold / kLinearThresholdFactor, five_point_draws)) {
+      hypotheses.push_back(E);
+    }
+  }
   // RANSAC at the refined test's radius as well: the loose threshold that
   // keeps weak geometry's true inliers also keeps an outlier a dozen pixels
   // off its epipolar line, and the least-squares refits of LO-RANSAC then
   // bend the model towards it; the tight fit is the start that avoids it.
-  RansacOptions tight = ToRansacOptions(options, threshold / kLinearThresholdFactor);
-  tight.max_iterations = std::min(tight.max_iterations, RansacIterationsNeeded(kMinInlierShare, kMinCorrespondencesEssential,
-                                                                               options.ransac_confidence));
-  if (const auto tight_fit = Ransac<Eigen::Matrix3d>(static_cast<int>(pairs.size()), kMinCorrespondencesEssential,
-                                                      fit, residual, tight, options.deadline)) {
-    others.push_back(tight_fit->model);
+  if (const std::optional<Eigen::Matrix3d> tight = RansacModel(kMinCorrespondencesEssential, n, fit, residual,
+                                                                threshold / kLinearThresholdFactor, options)) {
+    hypotheses.push_back(*tight);
   }
-  return FitModel(EstimationMethod::kEssential, kMinCorrespondencesEssential, pairs, fit, residual, threshold, options,
-                  others);
+  return RankHypotheses(EstimationMethod::kEssential, kMinCorrespondencesEssential, n, residual, threshold,
+                        hypotheses);
 }
 
 std::optional<ModelFit> FitPlane(const std::vector<BearingPair>& pairs, const Conditioning& c, double threshold,
