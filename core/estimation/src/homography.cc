@@ -69,7 +69,9 @@ Eigen::Matrix<double, 9, 1> MinimalNullVector(const std::vector<DltRows>& rows) 
 // build).
 Eigen::Matrix<double, 9, 1> LeastSquaresNullVector(const std::vector<DltRows>& rows) {
   Eigen::Matrix<double, 9, 9> normal = Eigen::Matrix<double, 9, 9>::Zero();
-  for (const DltRows& dlt : rows) normal.noalias() += dlt.rows.transpose() * dlt.rows;
+  // Coefficient-wise: a 9 x 3 by 3 x 9 product would go to Eigen's general
+  // (blocked, packing) kernel, slower at this size.
+  for (const DltRows& dlt : rows) normal.noalias() += dlt.rows.transpose().lazyProduct(dlt.rows);
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eigen(normal);
   return eigen.eigenvectors().col(0);
 }

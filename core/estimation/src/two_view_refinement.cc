@@ -249,7 +249,9 @@ class TwoViewProblem {
           TwoViewResidual(*observations_.camera, state.R_initial_desired, state.t_initial_desired, point,
                           (*observations_.pixels_initial)[j], (*observations_.pixels_desired)[j]);
       const double w = Weight(j);
-      blocks.U.noalias() += w * J_camera.transpose() * J_camera;
+      // Coefficient-wise: Eigen sends an 8 x 4 by 4 x 8 product to its
+      // general (blocked, packing) kernel, slower at this size.
+      blocks.U.noalias() += (w * J_camera.transpose()).lazyProduct(J_camera);
       blocks.gradient_camera.noalias() -= w * J_camera.transpose() * r;
       PointBlock<kCameraDof>& block = blocks.points[j];
       block.V = w * J_point.transpose() * J_point;
