@@ -46,10 +46,12 @@ DltRows DltRowsOf(const Eigen::Vector3d& a, const Eigen::Vector3d& b_column) {
 
 // Four correspondences: the exact null vector of the 8 x 9 system left
 // when each drops its row of largest weight |a_k| (the one the other two
-// determine), the last column of Q in the QR factorization of the system's
-// transpose (Golub & Van Loan 2013 §5.2: the columns of Q past the rank
-// span the null space). Cheaper than an eigendecomposition of the normal
-// matrix, and without squaring its condition number.
+// determine), the last column of Q in the Householder QR factorization of
+// the system's transpose A^T = Q R (Golub & Van Loan 2013 Alg. 5.2.1: the
+// columns of Q past the rank span the null space). Cheaper than an
+// eigendecomposition of the normal matrix, and without squaring its
+// condition number; written out on fixed-size storage, as Eigen's QR
+// runs on runtime-sized blocks.
 Eigen::Matrix<double, 9, 1> MinimalNullVector(const std::vector<DltRows>& rows) {
   Eigen::Matrix<double, 9, 8> transposed;
   for (int k = 0; k < 4; ++k) {
@@ -60,8 +62,24 @@ Eigen::Matrix<double, 9, 1> MinimalNullVector(const std::vector<DltRows>& rows) 
       if (r != dependent) transposed.col(column++) = rows[k].rows.row(r).transpose();
     }
   }
-  const Eigen::HouseholderQR<Eigen::Matrix<double, 9, 8>> qr(transposed);
-  return qr.householderQ() * Eigen::Matrix<double, 9, 1>::Unit(8);
+  // Reflector k, I - beta_k v_k v_k^T, zeroes column k below row k
+  // (v_k is zero above row k).
+  Eigen::Matrix<double, 9, 8> reflectors = Eigen::Matrix<double, 9, 8>::Zero();
+  Eigen::Matrix<double, 8, 1> betas = Eigen::Matrix<double, 8, 1>::Zero();
+  for (int k = 0; k < 8; ++k) {
+    const double norm = transposed.col(k).tail(9 - k).norm();
+    if (!(norm > 0.0)) continue;
+    Eigen::Matrix<double, 9, 1> v = Eigen::Matrix<double, 9, 1>::Zero();
+    v.tail(9 - k) = transposed.col(k).tail(9 - k);
+    v(k) += v(k) < 0.0 ? -norm : norm;  // no cancellation
+    betas(k) = 2.0 / v.squaredNorm();
+    for (int j = k; j < 8; ++j) transposed.col(j) -= betas(k) * v.dot(transposed.col(j)) * v;
+    reflectors.col(k) = v;
+  }
+  // Q e_9 = H_0 H_1 ... H_7 e_9.
+  Eigen::Matrix<double, 9, 1> null_vector = Eigen::Matrix<double, 9, 1>::Unit(8);
+  for (int k = 7; k >= 0; --k) null_vector -= betas(k) * reflectors.col(k).dot(null_vector) * reflectors.col(k);
+  return null_vector;
 }
 
 // More correspondences: the least eigenvector of the 9x9 normal matrix
