@@ -515,8 +515,12 @@ TwoViewLocalAnalysis AnalyzeTwoView(const TwoViewObservations& observations, Tra
   std::vector<bool> fitted(n, false);
   for (int j : observations.indices) fitted[j] = true;
   TwoViewLocalAnalysis analysis;
-  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(dof, dof);
-  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(dof, kIntrinsicParameterCount);  // reduced J_c^T J_k
+  // Stack storage bounded by the largest pose block (8): no allocation per point.
+  using PoseMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8>;
+  using PoseByIntrinsics = Eigen::Matrix<double, Eigen::Dynamic, kIntrinsicParameterCount, 0, 8>;
+  using PoseByPoint = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 8, 3>;
+  PoseMatrix S = PoseMatrix::Zero(dof, dof);
+  PoseByIntrinsics b = PoseByIntrinsics::Zero(dof, kIntrinsicParameterCount);  // reduced J_c^T J_k
   for (size_t j = 0; j < n; ++j) {
     PointAnalysis& point = points[j];
     point.valid = AnalyzePoint(camera, translation_model, state, state.points_initial[j], &point);
@@ -525,14 +529,14 @@ TwoViewLocalAnalysis AnalyzeTwoView(const TwoViewObservations& observations, Tra
       continue;
     }
     if (!fitted[j]) continue;
-    const Eigen::MatrixXd JcT_Jp = point.J_camera.transpose() * point.J_point;
+    const PoseByPoint JcT_Jp = point.J_camera.transpose() * point.J_point;
     S += point.J_camera.transpose() * point.J_camera - JcT_Jp * point.V_inverse * JcT_Jp.transpose();
     b += point.J_camera.transpose() * point.J_intrinsics -
          JcT_Jp * point.V_inverse * point.J_point.transpose() * point.J_intrinsics;
   }
   if (observations.prior != nullptr) S += PosePriorInformation(*observations.prior, translation_model, state);
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(S);
-  const Eigen::VectorXd spectrum = eigen.eigenvalues();
+  const Eigen::SelfAdjointEigenSolver<PoseMatrix> eigen(S);
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1> spectrum = eigen.eigenvalues();
   if (!(spectrum.minCoeff() > 1e-12 * std::max(spectrum.maxCoeff(), 1e-300))) return analysis;
   analysis.pose_information = S;
   analysis.pose_sensitivity =
