@@ -15,7 +15,10 @@ namespace {
 
 // Small matrices bounded by the largest blocks (camera 8, point 3): stack
 // storage, no allocation in the inner loop.
+using CameraMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8>;
+using CameraVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1>;
 using PointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
+using CameraPointMatrix = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 8, 3>;
 using ResidualCameraMatrix = Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, 8>;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -28,41 +31,23 @@ void Damp(Matrix* normal_matrix, double damping) {
   }
 }
 
-// The blocks of one model, sized at compile time by its number of pose
-// parameters kCameraDof (3, 5 or 8: PoseParameterCount): the Schur
-// complement's products are then fixed-size.
-template <int kCameraDof>
 struct PointBlock {
-  Eigen::Matrix3d V = Eigen::Matrix3d::Identity();                               // J_point^T J_point
-  Eigen::Matrix<double, kCameraDof, 3> W = Eigen::Matrix<double, kCameraDof, 3>::Zero();  // J_camera^T J_point
-  Eigen::Vector3d gradient = Eigen::Vector3d::Zero();                            // -J_point^T r
+  Eigen::Matrix3d V = Eigen::Matrix3d::Identity();     // J_point^T J_point
+  CameraPointMatrix W;                                 // J_camera^T J_point
+  Eigen::Vector3d gradient = Eigen::Vector3d::Zero();  // -J_point^T r
 };
 
-template <int kCameraDof>
 struct NormalBlocks {
   bool valid = true;  // false when a point cannot be projected
-  Eigen::Matrix<double, kCameraDof, kCameraDof> U;  // J_camera^T J_camera
-  Eigen::Matrix<double, kCameraDof, 1> gradient_camera;
-  std::vector<PointBlock<kCameraDof>> points;
+  CameraMatrix U;     // J_camera^T J_camera
+  CameraVector gradient_camera;
+  std::vector<PointBlock> points;
 };
 
-template <int kCameraDof>
 struct TwoViewStep {
-  Eigen::Matrix<double, kCameraDof, 1> camera;  // rotation (3), translation tangent (0 or 2), plane (0 or 3)
-  std::vector<PointVector> points;              // 2 (ray tangent) or 3 each
+  CameraVector camera;              // rotation (3), translation tangent (0 or 2), plane (0 or 3)
+  std::vector<PointVector> points;  // 2 (ray tangent) or 3 each
 };
-
-constexpr int CameraDofOf(TranslationModel model) {
-  switch (model) {
-    case TranslationModel::kZero:
-      return 3;
-    case TranslationModel::kUnitNorm:
-      return 5;
-    case TranslationModel::kPlanar:
-      return 8;
-  }
-  return 5;
-}
 
 int PointDofOf(TranslationModel model) { return model == TranslationModel::kUnitNorm ? 3 : 2; }
 
@@ -127,14 +112,8 @@ PriorTerms EvaluatePrior(const TwoViewPosePrior& prior, TranslationModel model, 
   return terms;
 }
 
-template <int kCameraDof>
 class TwoViewProblem {
  public:
-  using Blocks_ = NormalBlocks<kCameraDof>;
-  using Step = TwoViewStep<kCameraDof>;
-  using CameraSquare = Eigen::Matrix<double, kCameraDof, kCameraDof>;
-  using CameraColumn = Eigen::Matrix<double, kCameraDof, 1>;
-
   TwoViewProblem(const TwoViewObservations& observations, TranslationModel model)
       : observations_(observations), model_(model) {}
 
@@ -152,7 +131,7 @@ class TwoViewProblem {
 
   // The Gauss–Newton blocks at `state`, undamped; rebuilt only when the state
   // changed (a rejected step retries the same state with more damping).
-  const Blocks_& Blocks(const TwoViewState& state) const {
+  const NormalBlocks& Blocks(const TwoViewState& state) const {
     const bool same = cached_ && cached_state_.R_initial_desired == state.R_initial_desired &&
                       cached_state_.t_initial_desired == state.t_initial_desired &&
                       cached_state_.plane_initial == state.plane_initial &&
@@ -165,42 +144,43 @@ class TwoViewProblem {
     return cached_blocks_;
   }
 
-  std::optional<Step> SolveStep(const TwoViewState& state, double damping) const {
-    const Blocks_& blocks = Blocks(state);
+  std::optional<TwoViewStep> SolveStep(const TwoViewState& state, double damping) const {
+    const NormalBlocks& blocks = Blocks(state);
     if (!blocks.valid) return std::nullopt;
-    CameraSquare reduced = blocks.U;
+    const int camera_dof = CameraDof();
+    CameraMatrix reduced = blocks.U;
     Damp(&reduced, damping);
-    CameraColumn reduced_rhs = blocks.gradient_camera;
+    CameraVector reduced_rhs = blocks.gradient_camera;
     std::vector<Eigen::Matrix3d> V_inverse(blocks.points.size());
     for (int j : observations_.indices) {
-      const PointBlock<kCameraDof>& point = blocks.points[j];
+      const PointBlock& point = blocks.points[j];
       Eigen::Matrix3d V = point.V;
       Damp(&V, damping);
       V_inverse[j] = V.inverse();
-      const Eigen::Matrix<double, kCameraDof, 3> WV = point.W * V_inverse[j];
+      const CameraPointMatrix WV = point.W * V_inverse[j];
       reduced.noalias() -= WV * point.W.transpose();
       reduced_rhs.noalias() -= WV * point.gradient;
     }
-    Step step;
+    TwoViewStep step;
     step.camera = reduced.ldlt().solve(reduced_rhs);
-    if (!step.camera.allFinite()) return std::nullopt;
+    if (!step.camera.allFinite() || step.camera.size() != camera_dof) return std::nullopt;
     step.points.resize(blocks.points.size());
     for (int j : observations_.indices) {
-      const PointBlock<kCameraDof>& point = blocks.points[j];
+      const PointBlock& point = blocks.points[j];
       const Eigen::Vector3d delta = V_inverse[j] * (point.gradient - point.W.transpose() * step.camera);
       step.points[j] = delta.head(PointDof());
     }
     return step;
   }
 
-  TwoViewState Apply(const TwoViewState& state, const Step& step) const {
+  TwoViewState Apply(const TwoViewState& state, const TwoViewStep& step) const {
     TwoViewState next = state;
-    next.R_initial_desired = state.R_initial_desired * ExpSO3(step.camera.template head<3>());
-    if constexpr (kCameraDof >= 5) {
+    next.R_initial_desired = state.R_initial_desired * ExpSO3(step.camera.head<3>());
+    if (model_ != TranslationModel::kZero) {
       const Eigen::Vector3d t = state.t_initial_desired.normalized();
-      next.t_initial_desired = (t + TangentBasis(t) * step.camera.template segment<2>(3)).normalized();
+      next.t_initial_desired = (t + TangentBasis(t) * step.camera.segment<2>(3)).normalized();
     }
-    if constexpr (kCameraDof == 8) next.plane_initial = state.plane_initial + step.camera.template tail<3>();
+    if (model_ == TranslationModel::kPlanar) next.plane_initial = state.plane_initial + step.camera.tail<3>();
     for (int j : observations_.indices) {
       const Eigen::Vector3d& point = state.points_initial[j];
       if (model_ == TranslationModel::kUnitNorm) {
@@ -215,7 +195,7 @@ class TwoViewProblem {
     return next;
   }
 
-  double StepNorm(const Step& step) const {
+  double StepNorm(const TwoViewStep& step) const {
     double squared = step.camera.squaredNorm();
     for (int j : observations_.indices) squared += step.points[j].squaredNorm();
     return std::sqrt(squared);
@@ -231,20 +211,20 @@ class TwoViewProblem {
   // Per-point blocks, padded to three point parameters: a ray-tangent point
   // (2 parameters) gets V(2, 2) = 1 and zero couplings, so its third
   // increment is zero and every inverse is a fixed-size 3x3 one.
-  Blocks_ BuildBlocks(const TwoViewState& state) const {
-    Blocks_ blocks;
-    blocks.U = CameraSquare::Zero();
-    blocks.gradient_camera = CameraColumn::Zero();
+  NormalBlocks BuildBlocks(const TwoViewState& state) const {
+    const int camera_dof = CameraDof();
+    NormalBlocks blocks;
+    blocks.U = CameraMatrix::Zero(camera_dof, camera_dof);
+    blocks.gradient_camera = CameraVector::Zero(camera_dof);
     blocks.points.resize(state.points_initial.size());
     for (int j : observations_.indices) {
       const Eigen::Vector3d& point = state.points_initial[j];
-      ResidualCameraMatrix J_camera_dynamic;
+      ResidualCameraMatrix J_camera;
       Eigen::Matrix<double, 4, 3> J_point;
-      if (!PointJacobians(*observations_.camera, model_, state, point, &J_camera_dynamic, &J_point)) {
+      if (!PointJacobians(*observations_.camera, model_, state, point, &J_camera, &J_point)) {
         blocks.valid = false;
         return blocks;
       }
-      const Eigen::Matrix<double, 4, kCameraDof> J_camera = J_camera_dynamic;
       const Eigen::Vector4d r =
           TwoViewResidual(*observations_.camera, state.R_initial_desired, state.t_initial_desired, point,
                           (*observations_.pixels_initial)[j], (*observations_.pixels_desired)[j]);
@@ -253,7 +233,7 @@ class TwoViewProblem {
       // general (blocked, packing) kernel, slower at this size.
       blocks.U.noalias() += (w * J_camera.transpose()).lazyProduct(J_camera);
       blocks.gradient_camera.noalias() -= w * J_camera.transpose() * r;
-      PointBlock<kCameraDof>& block = blocks.points[j];
+      PointBlock& block = blocks.points[j];
       block.V = w * J_point.transpose() * J_point;
       if (PointDof() == 2) block.V(2, 2) = 1.0;
       block.W = w * J_camera.transpose() * J_point;
@@ -263,22 +243,23 @@ class TwoViewProblem {
     return blocks;
   }
 
-  void AddPrior(const TwoViewPosePrior& prior, const TwoViewState& state, Blocks_* blocks) const {
-    constexpr int kPriorDof = std::min(kCameraDof, 5);
+  void AddPrior(const TwoViewPosePrior& prior, const TwoViewState& state, NormalBlocks* blocks) const {
     const PriorTerms terms = EvaluatePrior(prior, model_, state);
-    const Eigen::Matrix<double, 6, kPriorDof> J = terms.jacobian.template leftCols<kPriorDof>();
-    blocks->U.template topLeftCorner<kPriorDof, kPriorDof>() += J.transpose() * J;
-    blocks->gradient_camera.template head<kPriorDof>() -= J.transpose() * terms.residual;
+    const int dof = std::min(CameraDof(), 5);
+    const Eigen::MatrixXd J = terms.jacobian.leftCols(dof);
+    blocks->U.topLeftCorner(dof, dof) += J.transpose() * J;
+    blocks->gradient_camera.head(dof) -= J.transpose() * terms.residual;
   }
 
   int PointDof() const { return PointDofOf(model_); }
   double Weight(int j) const { return observations_.weights == nullptr ? 1.0 : (*observations_.weights)[j]; }
+  int CameraDof() const { return PoseParameterCount(model_); }
 
   const TwoViewObservations& observations_;
   TranslationModel model_;
   mutable bool cached_ = false;
   mutable TwoViewState cached_state_;
-  mutable Blocks_ cached_blocks_;
+  mutable NormalBlocks cached_blocks_;
 };
 
 struct PoseState {
@@ -464,18 +445,8 @@ bool TwoViewResidualJacobian(const UnifiedCamera& camera, const Eigen::Matrix3d&
 
 RefinementSummary RefineTwoView(const TwoViewObservations& observations, TranslationModel translation_model,
                                 int max_iterations, TwoViewState* state, const internal::Deadline& deadline) {
-  const auto refine = [&](const auto& problem) {
-    return Summarize(internal::MinimizeLevenbergMarquardt(problem, state, max_iterations, deadline));
-  };
-  switch (translation_model) {
-    case TranslationModel::kZero:
-      return refine(TwoViewProblem<CameraDofOf(TranslationModel::kZero)>(observations, translation_model));
-    case TranslationModel::kUnitNorm:
-      return refine(TwoViewProblem<CameraDofOf(TranslationModel::kUnitNorm)>(observations, translation_model));
-    case TranslationModel::kPlanar:
-      return refine(TwoViewProblem<CameraDofOf(TranslationModel::kPlanar)>(observations, translation_model));
-  }
-  return {};
+  const TwoViewProblem problem(observations, translation_model);
+  return Summarize(internal::MinimizeLevenbergMarquardt(problem, state, max_iterations, deadline));
 }
 
 std::vector<double> RobustWeights(const std::vector<Eigen::Vector4d>& residuals, double scale_px) {
@@ -504,7 +475,17 @@ Eigen::MatrixXd PosePriorInformation(const TwoViewPosePrior& prior, TranslationM
   return information;
 }
 
-int PoseParameterCount(TranslationModel translation_model) { return CameraDofOf(translation_model); }
+int PoseParameterCount(TranslationModel translation_model) {
+  switch (translation_model) {
+    case TranslationModel::kZero:
+      return 3;
+    case TranslationModel::kUnitNorm:
+      return 5;
+    case TranslationModel::kPlanar:
+      return 8;
+  }
+  return 5;
+}
 
 TwoViewLocalAnalysis AnalyzeTwoView(const TwoViewObservations& observations, TranslationModel translation_model,
                                     const TwoViewState& state) {
