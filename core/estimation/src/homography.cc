@@ -24,6 +24,76 @@ Eigen::Matrix3d NormalizeHomography(const Eigen::Matrix3d& H, const std::vector<
   return sign * H / middle;
 }
 
+// The rows of a x (H' b) = 0 for one correspondence (H' row-major) and
+// the conditioned initial bearing a: the three rows are dependent,
+// a_x r_0 + a_y r_1 + a_z r_2 = 0 (rank 2).
+struct DltRows {
+  Eigen::Matrix<double, 3, 9> rows;
+  Eigen::Vector3d a;
+};
+
+DltRows DltRowsOf(const Eigen::Vector3d& a, const Eigen::Vector3d& b_column) {
+  const Eigen::RowVector3d b = b_column.transpose();
+  DltRows dlt{Eigen::Matrix<double, 3, 9>::Zero(), a};
+  dlt.rows.block<1, 3>(0, 3) = -a.z() * b;
+  dlt.rows.block<1, 3>(0, 6) = a.y() * b;
+  dlt.rows.block<1, 3>(1, 0) = a.z() * b;
+  dlt.rows.block<1, 3>(1, 6) = -a.x() * b;
+  dlt.rows.block<1, 3>(2, 0) = -a.y() * b;
+  dlt.rows.block<1, 3>(2, 3) = a.x() * b;
+  return dlt;
+}
+
+// Four correspondences: the exact null vector of the 8 x 9 system left
+// when each drops its row of largest weight |a_k| (the one the other two
+// determine), the last column of Q in the Householder QR factorization of
+// the system's transpose A^T = Q R (Golub & Van Loan 2013 Alg. 5.2.1: the
+// columns of Q past the rank span the null space). Cheaper than an
+// eigendecomposition of the normal matrix, and without squaring its
+// condition number; written out on fixed-size storage, as Eigen's QR
+// runs on runtime-sized blocks.
+Eigen::Matrix<double, 9, 1> MinimalNullVector(const std::vector<DltRows>& rows) {
+  Eigen::Matrix<double, 9, 8> transposed;
+  for (int k = 0; k < 4; ++k) {
+    int dependent = 0;
+    rows[k].a.cwiseAbs().maxCoeff(&dependent);
+    int column = 2 * k;
+    for (int r = 0; r < 3; ++r) {
+      if (r != dependent) transposed.col(column++) = rows[k].rows.row(r).transpose();
+    }
+  }
+  // Reflector k, I - beta_k v_k v_k^T, zeroes column k below row k
+  // (v_k is zero above row k).
+  Eigen::Matrix<double, 9, 8> reflectors = Eigen::Matrix<double, 9, 8>::Zero();
+  Eigen::Matrix<double, 8, 1> betas = Eigen::Matrix<double, 8, 1>::Zero();
+  for (int k = 0; k < 8; ++k) {
+    const double norm = transposed.col(k).tail(9 - k).norm();
+    if (!(norm > 0.0)) continue;
+    Eigen::Matrix<double, 9, 1> v = Eigen::Matrix<double, 9, 1>::Zero();
+    v.tail(9 - k) = transposed.col(k).tail(9 - k);
+    v(k) += v(k) < 0.0 ? -norm : norm;  // no cancellation
+    betas(k) = 2.0 / v.squaredNorm();
+    for (int j = k; j < 8; ++j) transposed.col(j) -= betas(k) * v.dot(transposed.col(j)) * v;
+    reflectors.col(k) = v;
+  }
+  // Q e_9 = H_0 H_1 ... H_7 e_9.
+  Eigen::Matrix<double, 9, 1> null_vector = Eigen::Matrix<double, 9, 1>::Unit(8);
+  for (int k = 7; k >= 0; --k) null_vector -= betas(k) * reflectors.col(k).dot(null_vector) * reflectors.col(k);
+  return null_vector;
+}
+
+// More correspondences: the least eigenvector of the 9x9 normal matrix
+// (the same null vector as the 3n x 9 system in least squares, O(n) to
+// build).
+Eigen::Matrix<double, 9, 1> LeastSquaresNullVector(const std::vector<DltRows>& rows) {
+  Eigen::Matrix<double, 9, 9> normal = Eigen::Matrix<double, 9, 9>::Zero();
+  // Coefficient-wise: a 9 x 3 by 3 x 9 product would go to Eigen's general
+  // (blocked, packing) kernel, slower at this size.
+  for (const DltRows& dlt : rows) normal.noalias() += dlt.rows.transpose().lazyProduct(dlt.rows);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eigen(normal);
+  return eigen.eigenvectors().col(0);
+}
+
 }  // namespace
 
 std::vector<Eigen::Matrix3d> DltHomography(const std::vector<BearingPair>& pairs, const std::vector<int>& indices,
@@ -31,24 +101,14 @@ std::vector<Eigen::Matrix3d> DltHomography(const std::vector<BearingPair>& pairs
                                            const Eigen::Matrix3d& conditioning_desired) {
   const int n = static_cast<int>(indices.size());
   if (n < 4) return {};
-  // a x (H' b) = 0, three rows per point (rank 2), H' row-major.
-  // Accumulated as the 9x9 normal matrix (same null vector, O(n)).
-  Eigen::Matrix<double, 9, 9> normal = Eigen::Matrix<double, 9, 9>::Zero();
-  for (int k = 0; k < n; ++k) {
-    const BearingPair& pair = pairs[indices[k]];
-    const Eigen::Vector3d a = (conditioning_initial * pair.initial).normalized();
-    const Eigen::RowVector3d b = (conditioning_desired * pair.desired).normalized().transpose();
-    Eigen::Matrix<double, 3, 9> rows = Eigen::Matrix<double, 3, 9>::Zero();
-    rows.block<1, 3>(0, 3) = -a.z() * b;
-    rows.block<1, 3>(0, 6) = a.y() * b;
-    rows.block<1, 3>(1, 0) = a.z() * b;
-    rows.block<1, 3>(1, 6) = -a.x() * b;
-    rows.block<1, 3>(2, 0) = -a.y() * b;
-    rows.block<1, 3>(2, 3) = a.x() * b;
-    normal.noalias() += rows.transpose() * rows;
+  std::vector<DltRows> rows;
+  rows.reserve(indices.size());
+  for (int index : indices) {
+    const BearingPair& pair = pairs[index];
+    rows.push_back(DltRowsOf((conditioning_initial * pair.initial).normalized(),
+                             (conditioning_desired * pair.desired).normalized()));
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eigen(normal);
-  const Eigen::Matrix<double, 9, 1> h = eigen.eigenvectors().col(0);
+  const Eigen::Matrix<double, 9, 1> h = n == 4 ? MinimalNullVector(rows) : LeastSquaresNullVector(rows);
   Eigen::Matrix3d H_conditioned;
   H_conditioned << h(0), h(1), h(2), h(3), h(4), h(5), h(6), h(7), h(8);
   const Eigen::Matrix3d H = conditioning_initial.inverse() * H_conditioned * conditioning_desired;
