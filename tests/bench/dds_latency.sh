@@ -47,14 +47,16 @@ run_ddsperf() {  # domain seconds rate
   kill "$pong" 2> /dev/null || true
   wait "$pong" 2> /dev/null || true
   # The per-second lines after the first (discovery): the median of their
-  # round-trip percentiles, in us.
+  # percentiles, in us. ddsperf prints half the round trip already
+  # (ddsperf.c: update_roundtrip (..., (tnow - source_timestamp) / 2, ...)),
+  # so its figures are not halved again.
   python3 - "$tmp/ping.txt" "$3" <<'PY'
 import re, statistics, sys
 lines = [l for l in open(sys.argv[1]) if " 50% " in l][1:]
 p50 = statistics.median(float(re.search(r" 50% ([0-9.]+)us", l).group(1)) for l in lines)
 p99 = statistics.median(float(re.search(r" 99% ([0-9.]+)us", l).group(1)) for l in lines)
-print(f"ddsperf ping/pong at {sys.argv[2]} Hz: round trip p50 {p50:.1f} us, p99 {p99:.1f} us "
-      f"(median of {len(lines)} per-second figures); one-way p50 {p50 / 2:.1f} us, p99 {p99 / 2:.1f} us")
+print(f"ddsperf ping/pong at {sys.argv[2]} Hz: half round trip p50 {p50:.1f} us, p99 {p99:.1f} us "
+      f"(median of {len(lines)} per-second figures)")
 PY
 }
 
