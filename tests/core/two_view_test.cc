@@ -134,6 +134,20 @@ TEST(Homography, DltOfAPlaneIsRPlusTnOverD) {
   EXPECT_TRUE(found);
 }
 
+// Four rays of a plane in front of both cameras map onto their own rays;
+// the same four with one desired ray reversed are fitted by the very same
+// homography (the DLT does not see a ray's sign), which now maps that ray
+// onto the antipode of its partner: no plane in front of both passes
+// through them.
+TEST(Homography, FourPointsThatNoPlaneInFrontExplainsAreTold) {
+  TwoViewTruth truth = MakeTruth(4, true, 11);
+  EXPECT_FALSE(FourPointHomographyFlipsARay(truth.pairs));
+  truth.pairs[2].desired = -truth.pairs[2].desired;
+  EXPECT_TRUE(FourPointHomographyFlipsARay(truth.pairs));
+  truth.pairs.push_back(MakeTruth(5, true, 11).pairs[4]);
+  EXPECT_FALSE(FourPointHomographyFlipsARay(truth.pairs));  // only four are decided by it
+}
+
 TEST(RotationOnly, KabschRecoversTheRotationAndTheErrorIsAnAngle) {
   TwoViewTruth truth = MakeTruth(6, false, 4);
   for (auto& pair : truth.pairs) pair.initial = truth.pose.R_initial_desired * pair.desired;

@@ -116,6 +116,22 @@ std::vector<Eigen::Matrix3d> DltHomography(const std::vector<BearingPair>& pairs
   return {NormalizeHomography(H, pairs, indices)};
 }
 
+bool FourPointHomographyFlipsARay(const std::vector<BearingPair>& pairs) {
+  if (pairs.size() != 4) return false;
+  const std::vector<Eigen::Matrix3d> fits =
+      DltHomography(pairs, {0, 1, 2, 3}, Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity());
+  if (fits.empty()) return false;
+  // Exact up to rounding: each cosine is +-1 to far better than this.
+  constexpr double kExactCosine = 1.0 - 1e-8;
+  bool flipped = false;
+  for (const BearingPair& pair : pairs) {
+    const double cosine = pair.initial.normalized().dot((fits.front() * pair.desired).normalized());
+    if (std::abs(cosine) < kExactCosine) return false;
+    flipped = flipped || cosine < 0.0;
+  }
+  return flipped;
+}
+
 double HomographyTransferErrorPx(const Eigen::Matrix3d& H, const Eigen::Matrix3d& H_inverse, const BearingPair& pair) {
   const double error_initial = AngleBetween(pair.initial, H * pair.desired) * pair.pixels_per_radian_initial;
   const double error_desired = AngleBetween(pair.desired, H_inverse * pair.initial) * pair.pixels_per_radian_desired;

@@ -17,6 +17,14 @@ std::vector<Eigen::Matrix3d> DltHomography(const std::vector<BearingPair>& pairs
                                            const Eigen::Matrix3d& conditioning_initial,
                                            const Eigen::Matrix3d& conditioning_desired);
 
+// Exactly four correspondences: true when the one homography through them
+// (the DLT's constraint f_initial x H f_desired = 0 does not see the sign of
+// a ray) maps some desired ray onto the antipode of its initial ray. A plane
+// in front of both cameras maps every ray onto its own (depth ratios are
+// positive), so then no such plane passes through the four: noise on a wide
+// lens or a mismatch, and four points leave nothing to tell which.
+bool FourPointHomographyFlipsARay(const std::vector<BearingPair>& pairs);
+
 // Symmetric transfer error as a distance in the joint image space (pixels):
 // half the root sum of squares of the angular transfer errors in the two
 // views, each times its px/rad scale.

@@ -20,6 +20,7 @@
 #include <utility>
 
 #include "estimation_steps.h"
+#include "homography.h"
 #include "model_selection.h"
 #include "pose_uncertainty.h"
 #include "residual_covariance.h"
@@ -575,6 +576,13 @@ Result<RelativePoseEstimate> EstimateFromTwoViews(const UnifiedCamera& camera, c
   const LinearFits fits = FitLinearModels(pairs, linear_threshold, options);
   const int n = static_cast<int>(pairs.size());
   if (n < kMinCorrespondencesEssential && !PlaneOrRotationExplainsAll(fits, pairs, linear_threshold)) {
+    if (FourPointHomographyFlipsARay(pairs)) {
+      return MakeError(ErrorCode::kTooFewCorrespondences,
+                       "the one homography through these 4 correspondences maps a point behind a camera: no "
+                       "plane in front of both cameras passes through them (noise on a wide lens, or a "
+                       "mismatch), and 4 points leave nothing to tell which; give more correspondences or a "
+                       "target_model");
+    }
     return MakeError(ErrorCode::kTooFewCorrespondences,
                      std::to_string(n) +
                          " correspondences are not all explained by a plane or a pure rotation; a "
