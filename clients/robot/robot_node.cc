@@ -1,9 +1,9 @@
 #include "robot_node.h"
 
-#include "control_step.h"
-
 #include <algorithm>
 #include <limits>
+
+#include "control_step.h"
 #include "vsplan/core/tracking/reference_clock.h"
 #include "vsplan/dds/qos.h"
 
