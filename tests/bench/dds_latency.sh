@@ -16,13 +16,17 @@ bench="$build/tests/bench/vsplan_dds_latency"
 raw="$build/tests/bench/vsplan_dds_latency_raw"
 export CYCLONEDDS_URI="file://$root/deploy/cyclonedds-loopback.xml"
 
-run_vsplan() {  # domain count rate
-  "$bench" sub "$1" "$2" "$3" > "$tmp/sub.json" &
+one_way() {  # label program domain count rate: a subscriber, then a publisher, on one domain
+  "$2" sub "$3" "$4" "$5" > "$tmp/sub.json" &
   local sub=$!
   sleep 0.3
-  "$bench" pub "$1" "$2" "$3"
+  "$2" pub "$3" "$4" "$5"
   wait "$sub"
-  echo "vsplan TrackingReference at $3 Hz: $(cat "$tmp/sub.json")"
+  echo "$1 TrackingReference at $5 Hz: $(cat "$tmp/sub.json")"
+}
+
+run_vsplan() {  # domain count rate: one-way, then half the round trip
+  one_way vsplan "$bench" "$1" "$2" "$3"
   "$bench" pong "$(( $1 + 10 ))" "$2" "$3" &
   local pong=$!
   sleep 0.3
@@ -31,12 +35,7 @@ run_vsplan() {  # domain count rate
 }
 
 run_raw() {  # domain count rate: the same samples through Cyclone's C API alone
-  "$raw" sub "$1" "$2" "$3" > "$tmp/raw.json" &
-  local sub=$!
-  sleep 0.3
-  "$raw" pub "$1" "$2" "$3"
-  wait "$sub"
-  echo "raw C TrackingReference at $3 Hz: $(cat "$tmp/raw.json")"
+  one_way "raw C" "$raw" "$1" "$2" "$3"
 }
 
 run_ddsperf() {  # domain seconds rate
