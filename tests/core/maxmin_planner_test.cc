@@ -79,6 +79,44 @@ TEST(MaxMinPlanner, GoesAroundAnObstacleOnTheStraightLine) {
   }
 }
 
+// Nine points around (0, 0, 1) and the desired camera half way round them,
+// `degrees` about the vertical, at 1 m and looking at their centre.
+SyntheticScene OrbitScene(double degrees) {
+  SyntheticScene scene = LookAtScene();
+  const double phi = degrees * M_PI / 180.0;
+  scene.R_initial_desired = ExpSO3(Eigen::Vector3d(0.0, -phi, 0.0));
+  scene.t_initial_desired_m = Eigen::Vector3d(std::sin(phi), 0.0, 1.0 - std::cos(phi));
+  scene.camera_distance_m = scene.t_initial_desired_m.norm();
+  return scene;
+}
+
+// Half way along the straight line of a 170-degree orbit the camera is among
+// the points, some of them behind it, where their image atoms are undefined:
+// the planner has to start from there and go round.
+TEST(MaxMinPlanner, GoesRoundFromAStraightLineThatPassesBehindFeatures) {
+  const SyntheticScene scene = OrbitScene(170.0);
+  const PlanningRun run = RunPlanner(scene, WithImageMargin(5.0), PlannerOptions{});
+  const CameraPath line(run.scene.R_initial_desired, run.scene.t_initial_desired, 1, 1);
+  bool behind = false;  // the premise: the straight line loses a feature behind the camera
+  for (int i = 1; i < 10; ++i)
+    for (int f = 0; f < static_cast<int>(run.scene.points_initial.size()); ++f)
+      behind |= !CorrectedPixel(run.scene, f, line.R_initial_camera(i / 10.0), line.t_initial_camera(i / 10.0), i / 10.0);
+  ASSERT_TRUE(behind);
+  ASSERT_EQ(run.plan.status, PlanStatus::kCertified) << run.plan.solver.status;
+  // Independent check, densely, in the true scene: every feature in front and
+  // in the image with the margin.
+  const UnifiedCamera camera(scene.camera_true);
+  for (int i = 0; i <= 2000; ++i) {
+    const double w = i / 2000.0;
+    for (const Eigen::Vector3d& h : scene.points_initial_m) {
+      const Eigen::Vector3d p = run.plan.path->R_initial_camera(w).transpose() * (h - run.plan.path->t_initial_camera(w));
+      ASSERT_GT(p.z(), 0.0) << "w " << w;
+      const Eigen::Vector2d pixel = *camera.Project(p);
+      EXPECT_GE(std::min({pixel.x(), pixel.y(), 639.0 - pixel.x(), 479.0 - pixel.y()}), 5.0 - 1e-6) << "w " << w;
+    }
+  }
+}
+
 TEST(MaxMinPlanner, MaxMarginDoesAtLeastAsWellAsTheStraightLine) {
   const SyntheticScene scene = LookAtScene();
   const PlanningRun run = RunPlanner(scene, WithImageMargin(5.0), PlannerOptions{});

@@ -270,7 +270,8 @@ class MaxMinSearch {
         timed_out_ = true;
         break;
       }
-      EpigraphNlp nlp(problem_, samples_, pairs_, y, StartingSlack(y), s_cap);
+      const std::vector<SamplePair> round_pairs = PairsDefinedOn(problem_.PathOf(y));
+      EpigraphNlp nlp(problem_, samples_, round_pairs, y, StartingSlack(y), s_cap);
       NlpSolveOptions solve_options;
       solve_options.max_iterations = kMaxIpoptIterations;
       solve_options.max_cpu_seconds = remaining_s;
@@ -342,6 +343,56 @@ class MaxMinSearch {
         if (NormalizedSlack(problem_.atoms[a], values(a)) < band) pairs_.push_back({sample, static_cast<int>(a)});
       }
     }
+  }
+
+  // The pairs a round starts from on `path`. Where a feature is not
+  // projectable (behind the camera) its image and dead-zone atoms are
+  // undefined, and Ipopt cannot start from a point where a constraint is: a
+  // round that began there stopped at once with invalid_number_detected. The
+  // feature's depth atom is defined everywhere and violated there, and it is
+  // what brings the feature back in front, so at such a sample the round has
+  // the depth atom instead; the rounds after add the image atoms back where
+  // they still bind (Offer). Where every feature is projectable, the pairs
+  // are pairs_ unchanged.
+  std::vector<SamplePair> PairsDefinedOn(const CameraPath& path) const {
+    const std::vector<std::vector<bool>> projectable = ProjectableFeatures(path);
+    std::vector<SamplePair> pairs;
+    for (const SamplePair& pair : pairs_) {
+      const ConstraintAtom& atom = problem_.atoms[pair.atom];
+      if (!IsFeatureAtom(atom) || atom.kind == ConstraintKind::kDepth || projectable[pair.sample][atom.index]) {
+        pairs.push_back(pair);
+        continue;
+      }
+      const SamplePair depth{pair.sample, DepthAtomOf(atom.index)};
+      const auto same = [&](const SamplePair& p) { return p.sample == depth.sample && p.atom == depth.atom; };
+      if (std::none_of(pairs.begin(), pairs.end(), same)) pairs.push_back(depth);
+    }
+    return pairs;
+  }
+
+  // [sample][feature]: whether the feature is projectable there on `path`, by
+  // the test EvaluateAtoms applies (one call per sample when all are).
+  std::vector<std::vector<bool>> ProjectableFeatures(const CameraPath& path) const {
+    const int feature_count = static_cast<int>(problem_.scene.points_initial.size());
+    std::vector<ConstraintAtom> image_atoms;
+    for (int f = 0; f < feature_count; ++f) image_atoms.push_back({ConstraintKind::kImage, f});
+    std::vector<std::vector<bool>> projectable(samples_.size(), std::vector<bool>(feature_count, true));
+    Eigen::VectorXd values;
+    for (size_t i = 0; i < samples_.size(); ++i) {
+      if (EvaluateAtoms(path, problem_.scene, image_atoms, samples_[i], &values)) continue;
+      for (int f = 0; f < feature_count; ++f)
+        projectable[i][f] = EvaluateAtoms(path, problem_.scene, {image_atoms[f]}, samples_[i], &values);
+    }
+    return projectable;
+  }
+
+  int DepthAtomOf(int feature) const {
+    for (size_t a = 0; a < problem_.atoms.size(); ++a) {
+      if (problem_.atoms[a].kind == ConstraintKind::kDepth && problem_.atoms[a].index == feature)
+        return static_cast<int>(a);
+    }
+    VSPLAN_CHECK(false);  // BuildConstraintAtoms gives every feature a depth atom
+    return -1;
   }
 
   double StartingSlack(const Eigen::VectorXd& y) const {
