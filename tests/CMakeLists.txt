@@ -19,6 +19,26 @@ function(vsplan_add_test_folder folder)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+# The server-level Python tests (contract, robustness) drive vsplan-server and
+# vsplan with the Python 3 found here (the python3 on PATH first: Debian's
+# /usr/bin/python3 may lack their modules). Sets `ok` to FALSE, saying why,
+# when either target or Python 3 is missing; a macro, so that
+# Python3_EXECUTABLE reaches the caller.
+macro(vsplan_python_server_tests what ok)
+  set(${ok} TRUE)
+  if(NOT TARGET vsplan-server OR NOT TARGET vsplan)
+    message(STATUS "${what}: vsplan-server or vsplan is not a target here; not registered")
+    set(${ok} FALSE)
+  else()
+    set(Python3_FIND_UNVERSIONED_NAMES FIRST)
+    find_package(Python3 COMPONENTS Interpreter)
+    if(NOT Python3_Interpreter_FOUND)
+      message(WARNING "${what}: no Python 3 interpreter; not registered")
+      set(${ok} FALSE)
+    endif()
+  endif()
+endmacro()
+
 vsplan_add_test_folder(core vsplan::core_internal opencv_core opencv_calib3d opencv_ccalib)
 vsplan_add_test_folder(api vsplan::api vsplan::plot vsplan::core_internal)
 if(TARGET vsplan_api_tests)

@@ -3,15 +3,8 @@
 # They need Python 3 with PyYAML, jsonschema, referencing and
 # openapi-spec-validator (the image's Python has them; Debian's
 # /usr/bin/python3 may not, so the python3 on PATH is preferred).
-if(NOT TARGET vsplan-server OR NOT TARGET vsplan)
-  message(STATUS "contract tests: vsplan-server or vsplan is not a target here; test 'contract' not registered")
-  return()
-endif()
-
-set(Python3_FIND_UNVERSIONED_NAMES FIRST)
-find_package(Python3 COMPONENTS Interpreter)
-if(NOT Python3_Interpreter_FOUND)
-  message(WARNING "contract tests: no Python 3 interpreter; test 'contract' not registered")
+vsplan_python_server_tests("contract tests" vsplan_contract_ok)
+if(NOT vsplan_contract_ok)
   return()
 endif()
 

@@ -5,15 +5,8 @@
 # figure. The figures are recorded in tests/bench/RESULTS.md. Label
 # "robustness"; the soak also "soak". They run one at a time (RUN_SERIAL):
 # their figures are timings on a shared machine.
-if(NOT TARGET vsplan-server OR NOT TARGET vsplan)
-  message(STATUS "robustness tests: vsplan-server or vsplan is not a target here; not registered")
-  return()
-endif()
-
-set(Python3_FIND_UNVERSIONED_NAMES FIRST)
-find_package(Python3 COMPONENTS Interpreter)
-if(NOT Python3_Interpreter_FOUND)
-  message(WARNING "robustness tests: no Python 3 interpreter; not registered")
+vsplan_python_server_tests("robustness tests" vsplan_robustness_ok)
+if(NOT vsplan_robustness_ok)
   return()
 endif()
 
