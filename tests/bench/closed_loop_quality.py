@@ -37,11 +37,10 @@ import json
 import os
 import subprocess
 import sys
-import math
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from scene_geometry import in_image, project, rotation_about  # noqa: E402 (re-runs with Debian's python when numpy is missing)
+from scene_geometry import in_image, project, with_pose_prior  # noqa: E402 (re-runs with Debian's python when numpy is missing)
 import numpy as np  # noqa: E402
 
 
@@ -73,16 +72,6 @@ def judge(sc, log_path):
 COLUMNS = (("tracking", "plan + tracking"), ("prior", "plan + tracking, request with a pose_prior"),
            ("ibvs", "classic IBVS (+ obstacle guard)"), ("pbvs", "classic PBVS (+ obstacle guard)"))
 AMBIGUOUS_EXIT = 7
-
-
-def with_pose_prior(request, sc):
-    """The request plus the scenario's true pose, seeded-perturbed, as a pose_prior."""
-    rng = np.random.default_rng(int(sc.get("noise_px", {}).get("seed", 0)) + 1)
-    R, t = np.asarray(sc["T_initial_desired"]["R"], float), np.asarray(sc["T_initial_desired"]["t_m"], float)
-    return dict(request, pose_prior={
-        "R_initial_desired": (rotation_about(rng.normal(size=3), math.radians(2.0)) @ R).tolist(),
-        "t_initial_desired": (t + rng.normal(0.0, 0.01, 3)).tolist(),
-        "rotation_sigma_deg": 5.0, "translation_sigma_m": 0.02})
 
 
 def make_plan(build, request_json, tmp, name):

@@ -1,6 +1,7 @@
 """The scenario geometry the closed-loop benchmark and the hard-scene
 generator share: the unified projection of a scenario's camera (Shen–Chesi
-(2), xi = 0 the pinhole) and a rotation about an axis. Frames as in the
+(2), xi = 0 the pinhole), a rotation about an axis, and the pose prior a
+robot's kinematics would give. Frames as in the
 scenario files: T_a_b maps points in frame b to frame a; camera z forward,
 x right, y down."""
 import math
@@ -52,3 +53,13 @@ def slerp_rotation(R, s):
         return rotation_about(V[:, np.argmax(w)], s * angle)
     axis = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
     return rotation_about(axis, s * angle)
+
+
+def with_pose_prior(request, sc):
+    """The request plus the scenario's true pose, seeded-perturbed, as a pose_prior."""
+    rng = np.random.default_rng(int(sc.get("noise_px", {}).get("seed", 0)) + 1)
+    R, t = np.asarray(sc["T_initial_desired"]["R"], float), np.asarray(sc["T_initial_desired"]["t_m"], float)
+    return dict(request, pose_prior={
+        "R_initial_desired": (rotation_about(rng.normal(size=3), math.radians(2.0)) @ R).tolist(),
+        "t_initial_desired": (t + rng.normal(0.0, 0.01, 3)).tolist(),
+        "rotation_sigma_deg": 5.0, "translation_sigma_m": 0.02})

@@ -179,9 +179,17 @@ class EpigraphNlp : public DenseNlp {
     std::vector<Eigen::MatrixXd> jacobian_step;
     for (int j = 0; j < ny && !active_pairs.empty(); ++j) {
       Eigen::VectorXd stepped = y;
-      const double h = kHessianStep * (1.0 + std::abs(stepped(j)));
+      double h = kHessianStep * (1.0 + std::abs(stepped(j)));
       stepped(j) += h;
-      if (!Slacks(stepped, active, &slack_step, &jacobian_step)) return false;
+      if (!Slacks(stepped, active, &slack_step, &jacobian_step)) {
+        // The step put a feature behind the camera: difference backwards.
+        // Failing the Hessian would stop Ipopt (invalid_number_detected);
+        // where neither side is defined the column keeps only the
+        // regularization, an approximation the Newton step can live with.
+        h = -h;
+        stepped(j) = y(j) + h;
+        if (!Slacks(stepped, active, &slack_step, &jacobian_step)) continue;
+      }
       for (int k : active_pairs) {
         const SamplePair& pair = pairs_[k];
         H.col(j) +=
