@@ -3,6 +3,7 @@
 
 #include "vsplan/core/estimation/pose_estimation.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -187,6 +188,57 @@ SyntheticScene GeneralScene() {
   options.max_noise_px = 0.0;
   options.max_focal_error = 0.0;
   return GenerateRandomScene(77, options);
+}
+
+// Seven coplanar points in two groups, five and two, each group within a
+// few centimetres, on a narrow lens with a 3 % focal error: a random plane,
+// groups and look-at desired pose per geometry, then Gaussian noise of 1 px.
+SyntheticScene TwoGroupsOnAPlane(std::mt19937_64* rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  SyntheticScene scene;
+  scene.camera_true = CameraIntrinsics{810, 815, 325, 238, 0, 0, 640, 480, 0};
+  scene.camera_estimate = scene.camera_true;
+  scene.camera_estimate.fx *= 1.03;
+  scene.camera_estimate.cx += 5.0;
+  const Eigen::Vector3d normal = Eigen::Vector3d(0.4 * u(*rng), 0.4 * u(*rng), -1.0).normalized();
+  const auto on_plane = [&](double x, double y) {  // through (0, 0, 0.8)
+    return Eigen::Vector3d(x, y, (normal.z() * 0.8 - normal.x() * x - normal.y() * y) / normal.z());
+  };
+  const double spread = 0.01 + 0.015 * (u(*rng) + 1.0);
+  const Eigen::Vector2d big(0.1 * u(*rng), 0.1 * u(*rng));
+  const Eigen::Vector2d small = -big * (1.0 + 0.5 * u(*rng));
+  for (int i = 0; i < 7; ++i) {
+    const Eigen::Vector2d& centre = i < 5 ? big : small;
+    scene.points_initial_m.push_back(on_plane(centre.x() + spread * u(*rng), centre.y() + spread * u(*rng)));
+  }
+  scene.t_initial_desired_m = Eigen::Vector3d(0.5 * u(*rng), 0.3 * u(*rng), 0.2 * u(*rng));
+  const Eigen::Vector3d z = (Eigen::Vector3d(0.0, 0.0, 0.8) - scene.t_initial_desired_m).normalized();
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitY().cross(z).normalized();
+  scene.R_initial_desired << x, z.cross(x), z;  // looks at the target's centre, y down
+  return scene;
+}
+
+// A plane explains the seven, so every draw is answered, with all seven
+// inliers. (The linear fits alone refused 62 of 4000 such draws, 15 of
+// these 1000: a point 12-47 px off every four-point sample's model and the
+// DLT through all seven, within the noise of the refined homography.)
+TEST(PoseEstimation, SevenCoplanarPointsInTwoGroupsAreAllAnswered) {
+  std::mt19937_64 rng(5);
+  int answered = 0;
+  constexpr int kGeometries = 40;
+  constexpr int kDraws = 25;
+  for (int g = 0; g < kGeometries; ++g) {
+    SyntheticScene scene = TwoGroupsOnAPlane(&rng);
+    for (int seed = 0; seed < kDraws; ++seed) {
+      scene.noise = {NoiseDistribution::kGaussian, 1.0, static_cast<std::uint64_t>(seed)};
+      const auto estimate = EstimateRelativePose(Render(scene));
+      EXPECT_TRUE(estimate.ok()) << "geometry " << g << " seed " << seed << ": " << estimate.error().message;
+      if (!estimate.ok()) continue;
+      EXPECT_EQ(std::count(estimate->inliers.begin(), estimate->inliers.end(), true), 7);
+      ++answered;
+    }
+  }
+  EXPECT_EQ(answered, kGeometries * kDraws);
 }
 
 TEST(PoseEstimation, GrossOutliersAreFlaggedAndIgnored) {

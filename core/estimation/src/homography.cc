@@ -2,8 +2,11 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <optional>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
+
+#include "levenberg_marquardt.h"
 
 namespace vsplan {
 
@@ -94,7 +97,74 @@ Eigen::Matrix<double, 9, 1> LeastSquaresNullVector(const std::vector<DltRows>& r
   return eigen.eigenvectors().col(0);
 }
 
+// The symmetric transfer error as a least-squares problem over the nine
+// entries of H, for MinimizeLevenbergMarquardt: residuals e_initial and
+// e_desired of every correspondence (px), their Jacobian by central
+// differences (2 x 9 evaluations; this runs on a handful of points). The
+// scale of H is free (a null direction of J^T J that the damping holds);
+// each step is followed by a rescaling to unit norm.
+class TransferErrorProblem {
+ public:
+  using Step = Eigen::Matrix<double, 9, 1>;
+
+  TransferErrorProblem(const std::vector<BearingPair>& pairs, const std::vector<int>& indices)
+      : pairs_(pairs), indices_(indices) {}
+
+  double Cost(const Eigen::Matrix3d& H) const { return Residuals(H).squaredNorm(); }
+
+  std::optional<Step> SolveStep(const Eigen::Matrix3d& H, double damping) const {
+    constexpr double kStep = 1e-6;  // H has unit norm
+    const Eigen::VectorXd r = Residuals(H);
+    Eigen::MatrixXd J(r.size(), 9);
+    for (int k = 0; k < 9; ++k) {
+      Eigen::Matrix3d plus = H, minus = H;
+      plus(k / 3, k % 3) += kStep;
+      minus(k / 3, k % 3) -= kStep;
+      J.col(k) = (Residuals(plus) - Residuals(minus)) / (2.0 * kStep);
+    }
+    if (!J.allFinite() || !r.allFinite()) return std::nullopt;
+    Eigen::Matrix<double, 9, 9> A = J.transpose() * J;
+    A.diagonal() += damping * (A.diagonal().array() + 1e-12).matrix();
+    const Step step = A.ldlt().solve(-J.transpose() * r);
+    if (!step.allFinite()) return std::nullopt;
+    return step;
+  }
+
+  Eigen::Matrix3d Apply(const Eigen::Matrix3d& H, const Step& step) const {
+    Eigen::Matrix3d next = H;
+    for (int k = 0; k < 9; ++k) next(k / 3, k % 3) += step(k);
+    return next / next.norm();
+  }
+
+  double StepNorm(const Step& step) const { return step.norm(); }
+  double StateNorm(const Eigen::Matrix3d& H) const { return H.norm(); }
+
+ private:
+  Eigen::VectorXd Residuals(const Eigen::Matrix3d& H) const {
+    const Eigen::Matrix3d H_inverse = H.inverse();
+    Eigen::VectorXd r(2 * indices_.size());
+    for (size_t k = 0; k < indices_.size(); ++k) {
+      const BearingPair& pair = pairs_[indices_[k]];
+      r(2 * k) = AngleBetween(pair.initial, H * pair.desired) * pair.pixels_per_radian_initial;
+      r(2 * k + 1) = AngleBetween(pair.desired, H_inverse * pair.initial) * pair.pixels_per_radian_desired;
+    }
+    return r;
+  }
+
+  const std::vector<BearingPair>& pairs_;
+  const std::vector<int>& indices_;
+};
+
 }  // namespace
+
+Eigen::Matrix3d RefineHomographyTransfer(const std::vector<BearingPair>& pairs, const std::vector<int>& indices,
+                                         const Eigen::Matrix3d& H_start) {
+  constexpr int kMaxIterations = 30;
+  const TransferErrorProblem problem(pairs, indices);
+  Eigen::Matrix3d H = H_start / H_start.norm();
+  internal::MinimizeLevenbergMarquardt(problem, &H, kMaxIterations);
+  return NormalizeHomography(H, pairs, indices);
+}
 
 std::vector<Eigen::Matrix3d> DltHomography(const std::vector<BearingPair>& pairs, const std::vector<int>& indices,
                                            const Eigen::Matrix3d& conditioning_initial,

@@ -30,6 +30,17 @@ bool FourPointHomographyFlipsARay(const std::vector<BearingPair>& pairs);
 // views, each times its px/rad scale.
 double HomographyTransferErrorPx(const Eigen::Matrix3d& H, const Eigen::Matrix3d& H_inverse, const BearingPair& pair);
 
+// The homography through `indices` (>= 4) that minimizes the sum of the
+// squared angular transfer errors of both views, each in pixels (the
+// symmetric transfer error of Hartley & Zisserman §4.2.2 on bearings), by
+// Levenberg–Marquardt from H_start; scaled as DltHomography's. The DLT
+// minimizes an algebraic error instead, a poor stand-in on few points in
+// groups: seven points in groups of five and two leave one 12–30 px off the
+// DLT through all of them and off every four-point sample's, where the
+// refined homography explains each within the noise.
+Eigen::Matrix3d RefineHomographyTransfer(const std::vector<BearingPair>& pairs, const std::vector<int>& indices,
+                                         const Eigen::Matrix3d& H_start);
+
 struct PlanarPose {
   RelativePose pose;               // |t| = 1 (or 0 for no translation)
   Eigen::Vector3d normal_desired;  // unit plane normal, desired frame

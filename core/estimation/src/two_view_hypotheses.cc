@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 
 #include "essential.h"
 #include "estimation_steps.h"
@@ -189,7 +190,27 @@ std::optional<ModelFit> FitPlane(const std::vector<BearingPair>& pairs, const Co
     }
     return HomographyTransferErrorPx(H, last_inverse, pairs[i]);
   };
-  return FitModel(EstimationMethod::kHomography, kMinCorrespondencesPlanar, pairs, fit, residual, threshold, options);
+  // With fewer points than the essential matrix needs, a plane has to
+  // explain every correspondence (PlaneOrRotationExplainsAll), and there the
+  // linear fits are least reliable: on points in groups, a four-point
+  // sample's model can pass one point beyond the threshold, and LO-RANSAC's
+  // refits on the other inliers never take it back. So RANSAC's model and
+  // the DLT through all of them compete refined on all of them as well
+  // (RefineHomographyTransfer), ranked on MSAC like the rest: with an
+  // outlier among them the refined fits score worse and lose.
+  const int n = static_cast<int>(pairs.size());
+  const std::optional<Eigen::Matrix3d> ransac =
+      RansacModel(kMinCorrespondencesPlanar, n, fit, residual, threshold, options);
+  if (!ransac) return std::nullopt;
+  std::vector<Eigen::Matrix3d> hypotheses = {*ransac};
+  if (n < kMinCorrespondencesEssential) {
+    std::vector<int> all(n);
+    std::iota(all.begin(), all.end(), 0);
+    for (const Eigen::Matrix3d& H : fit(all)) hypotheses.push_back(H);
+    const size_t linear = hypotheses.size();
+    for (size_t k = 0; k < linear; ++k) hypotheses.push_back(RefineHomographyTransfer(pairs, all, hypotheses[k]));
+  }
+  return RankHypotheses(EstimationMethod::kHomography, kMinCorrespondencesPlanar, n, residual, threshold, hypotheses);
 }
 
 std::optional<ModelFit> FitPureRotation(const std::vector<BearingPair>& pairs, double threshold,
