@@ -175,6 +175,14 @@ std::optional<ModelFit> FitEssential(const std::vector<BearingPair>& pairs, cons
                         hypotheses);
 }
 
+// Whether H maps every desired ray to the side of its initial ray, as the
+// homography of a plane in front of both cameras does (positive depth
+// ratios).
+bool KeepsEveryRayOnItsSide(const Eigen::Matrix3d& H, const std::vector<BearingPair>& pairs) {
+  return std::all_of(pairs.begin(), pairs.end(),
+                     [&](const BearingPair& pair) { return pair.initial.dot(H * pair.desired) > 0.0; });
+}
+
 std::optional<ModelFit> FitPlane(const std::vector<BearingPair>& pairs, const Conditioning& c, double threshold,
                                  const EstimationOptions& options) {
   const auto fit = [&](const std::vector<int>& indices) { return DltHomography(pairs, indices, c.initial, c.desired); };
@@ -198,6 +206,14 @@ std::optional<ModelFit> FitPlane(const std::vector<BearingPair>& pairs, const Co
   // the DLT through all of them compete refined on all of them as well
   // (RefineHomographyTransfer), ranked on MSAC like the rest: with an
   // outlier among them the refined fits score worse and lose.
+  //
+  // A fit that sends a ray to its antipode (four points, noise on a wide
+  // lens: FourPointHomographyFlipsARay) is not refined. The angular residual
+  // is at its maximum there, a cusp where the descent depends on rounding,
+  // and the physical plane such a refinement can reach explains four points
+  // with a pose the data do not determine (a four-point fisheye scene of the
+  // hard-scene bench: 53 deg off, 1-sigma 493 deg), which would then be
+  // certified as if known.
   const int n = static_cast<int>(pairs.size());
   const std::optional<Eigen::Matrix3d> ransac =
       RansacModel(kMinCorrespondencesPlanar, n, fit, residual, threshold, options);
@@ -208,7 +224,10 @@ std::optional<ModelFit> FitPlane(const std::vector<BearingPair>& pairs, const Co
     std::iota(all.begin(), all.end(), 0);
     for (const Eigen::Matrix3d& H : fit(all)) hypotheses.push_back(H);
     const size_t linear = hypotheses.size();
-    for (size_t k = 0; k < linear; ++k) hypotheses.push_back(RefineHomographyTransfer(pairs, all, hypotheses[k]));
+    for (size_t k = 0; k < linear; ++k) {
+      if (KeepsEveryRayOnItsSide(hypotheses[k], pairs))
+        hypotheses.push_back(RefineHomographyTransfer(pairs, all, hypotheses[k]));
+    }
   }
   return RankHypotheses(EstimationMethod::kHomography, kMinCorrespondencesPlanar, n, residual, threshold, hypotheses);
 }
