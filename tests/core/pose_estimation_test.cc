@@ -219,9 +219,10 @@ SyntheticScene TwoGroupsOnAPlane(std::mt19937_64* rng) {
 }
 
 // A plane explains the seven, so every draw is answered, with all seven
-// inliers. (The linear fits alone refused 62 of 4000 such draws, 15 of
-// these 1000: a point 12-47 px off every four-point sample's model and the
-// DLT through all seven, within the noise of the refined homography.)
+// inliers. (The linear fits alone refused 62 of 4000 such draws, 13 of
+// these 1000, and kept 6 of the 7 on 2 more: a point 12-47 px off every
+// four-point sample's model and the DLT through all seven, within the noise
+// of the refined homography.)
 TEST(PoseEstimation, SevenCoplanarPointsInTwoGroupsAreAllAnswered) {
   std::mt19937_64 rng(5);
   int answered = 0;
