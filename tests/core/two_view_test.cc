@@ -148,6 +148,53 @@ TEST(Homography, FourPointsThatNoPlaneInFrontExplainsAreTold) {
   EXPECT_FALSE(FourPointHomographyFlipsARay(truth.pairs));  // only four are decided by it
 }
 
+double SymmetricTransferCost(const Eigen::Matrix3d& H, const std::vector<BearingPair>& pairs) {
+  double cost = 0.0;  // sum of both views' squared angular transfer errors, px^2
+  for (const BearingPair& pair : pairs) {
+    const double a = AngleBetween(pair.initial, H * pair.desired) * pair.pixels_per_radian_initial;
+    const double b = AngleBetween(pair.desired, H.inverse() * pair.initial) * pair.pixels_per_radian_desired;
+    cost += a * a + b * b;
+  }
+  return cost;
+}
+
+// Exact rays: the refinement stays on R + t n^T / d from a perturbed start.
+// Noisy rays (0.002 rad, ~1 px at 500 px/rad): it lowers the symmetric
+// transfer cost below the DLT's and stops where the cost is stationary: its
+// derivative along each of the nine entries, by central differences, is
+// zero to 1e-6 of the cost's scale (the scale direction is flat anyway; the
+// refinement's sines and this cost's angles agree to third order).
+TEST(Homography, TransferRefinementRecoversTheTruthAndIsStationaryUnderNoise) {
+  TwoViewTruth truth = MakeTruth(7, true, 21);
+  const auto exact = DltHomography(truth.pairs, AllIndices(7), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity());
+  ASSERT_EQ(exact.size(), 1u);
+  Eigen::Matrix3d start = exact[0];
+  start(0, 2) += 0.01;
+  start(2, 0) -= 0.01;
+  EXPECT_LT(MatrixDistanceUpToScale(RefineHomographyTransfer(truth.pairs, AllIndices(7), start), exact[0]), 1e-9);
+
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.002);
+  for (BearingPair& pair : truth.pairs) {
+    pair.initial = ExpSO3(TangentBasis(pair.initial) * Eigen::Vector2d(noise(rng), noise(rng))) * pair.initial;
+    pair.desired = ExpSO3(TangentBasis(pair.desired) * Eigen::Vector2d(noise(rng), noise(rng))) * pair.desired;
+  }
+  const auto dlt = DltHomography(truth.pairs, AllIndices(7), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity());
+  ASSERT_EQ(dlt.size(), 1u);
+  const Eigen::Matrix3d refined = RefineHomographyTransfer(truth.pairs, AllIndices(7), dlt[0]);
+  const double cost = SymmetricTransferCost(refined, truth.pairs);
+  EXPECT_LT(cost, SymmetricTransferCost(dlt[0], truth.pairs));
+  const Eigen::Matrix3d unit = refined / refined.norm();
+  for (int k = 0; k < 9; ++k) {
+    constexpr double kStep = 1e-5;
+    Eigen::Matrix3d plus = unit, minus = unit;
+    plus(k / 3, k % 3) += kStep;
+    minus(k / 3, k % 3) -= kStep;
+    const double slope = (SymmetricTransferCost(plus, truth.pairs) - SymmetricTransferCost(minus, truth.pairs)) / (2 * kStep);
+    EXPECT_LT(std::abs(slope), 1e-6 * (cost + 1.0) / kStep) << "entry " << k;
+  }
+}
+
 TEST(RotationOnly, KabschRecoversTheRotationAndTheErrorIsAnAngle) {
   TwoViewTruth truth = MakeTruth(6, false, 4);
   for (auto& pair : truth.pairs) pair.initial = truth.pose.R_initial_desired * pair.desired;

@@ -7,6 +7,7 @@
 #include <opencv2/core/eigen.hpp>
 
 #include "levenberg_marquardt.h"
+#include "vsplan/core/geometry/rotation.h"
 
 namespace vsplan {
 
@@ -98,17 +99,28 @@ Eigen::Matrix<double, 9, 1> LeastSquaresNullVector(const std::vector<DltRows>& r
 }
 
 // The symmetric transfer error as a least-squares problem over the nine
-// entries of H, for MinimizeLevenbergMarquardt: residuals e_initial and
-// e_desired of every correspondence (px), their Jacobian by central
-// differences (2 x 9 evaluations; this runs on a handful of points). The
-// scale of H is free (a null direction of J^T J that the damping holds);
-// each step is followed by a rescaling to unit norm.
+// entries of H, for MinimizeLevenbergMarquardt. Each view's transfer error
+// of a correspondence enters as two residuals, the components (px) of the
+// transferred unit ray in the tangent plane of the measured one: their
+// norm is the sine of the angle HomographyTransferErrorPx measures, and
+// unlike the angle they are smooth where it vanishes (an angle residual is
+// a cusp there, and Gauss–Newton stalls on it). They cannot tell a ray
+// from its antipode, so only starts that keep every ray on its side are
+// given (FitPlane). Jacobian by central differences (2 x 9 evaluations;
+// this runs on a handful of points). The scale of H is free (a null
+// direction of J^T J that the damping holds); each step is followed by a
+// rescaling to unit norm.
 class TransferErrorProblem {
  public:
   using Step = Eigen::Matrix<double, 9, 1>;
 
   TransferErrorProblem(const std::vector<BearingPair>& pairs, const std::vector<int>& indices)
-      : pairs_(pairs), indices_(indices) {}
+      : pairs_(pairs), indices_(indices), tangent_initial_(pairs.size()), tangent_desired_(pairs.size()) {
+    for (int i : indices) {
+      tangent_initial_[i] = TangentBasis(pairs[i].initial.normalized());
+      tangent_desired_[i] = TangentBasis(pairs[i].desired.normalized());
+    }
+  }
 
   double Cost(const Eigen::Matrix3d& H) const { return Residuals(H).squaredNorm(); }
 
@@ -142,17 +154,21 @@ class TransferErrorProblem {
  private:
   Eigen::VectorXd Residuals(const Eigen::Matrix3d& H) const {
     const Eigen::Matrix3d H_inverse = H.inverse();
-    Eigen::VectorXd r(2 * indices_.size());
+    Eigen::VectorXd r(4 * indices_.size());
     for (size_t k = 0; k < indices_.size(); ++k) {
-      const BearingPair& pair = pairs_[indices_[k]];
-      r(2 * k) = AngleBetween(pair.initial, H * pair.desired) * pair.pixels_per_radian_initial;
-      r(2 * k + 1) = AngleBetween(pair.desired, H_inverse * pair.initial) * pair.pixels_per_radian_desired;
+      const int i = indices_[k];
+      const BearingPair& pair = pairs_[i];
+      r.segment<2>(4 * k) =
+          tangent_initial_[i].transpose() * (H * pair.desired).normalized() * pair.pixels_per_radian_initial;
+      r.segment<2>(4 * k + 2) =
+          tangent_desired_[i].transpose() * (H_inverse * pair.initial).normalized() * pair.pixels_per_radian_desired;
     }
     return r;
   }
 
   const std::vector<BearingPair>& pairs_;
   const std::vector<int>& indices_;
+  std::vector<Eigen::Matrix<double, 3, 2>> tangent_initial_, tangent_desired_;  // per pair
 };
 
 }  // namespace

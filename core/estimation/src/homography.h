@@ -30,10 +30,13 @@ bool FourPointHomographyFlipsARay(const std::vector<BearingPair>& pairs);
 // views, each times its px/rad scale.
 double HomographyTransferErrorPx(const Eigen::Matrix3d& H, const Eigen::Matrix3d& H_inverse, const BearingPair& pair);
 
-// The homography through `indices` (>= 4) that minimizes the sum of the
-// squared angular transfer errors of both views, each in pixels (the
-// symmetric transfer error of Hartley & Zisserman §4.2.2 on bearings), by
-// Levenberg–Marquardt from H_start; scaled as DltHomography's. The DLT
+// The homography through `indices` (>= 4) at the local minimum, from
+// H_start, of the sum of the squared transfer errors of both views, each in
+// pixels (the symmetric transfer error of Hartley & Zisserman §4.2.2 on
+// bearings; the sine of each angular error, which is the angle to third
+// order), by Levenberg–Marquardt; scaled as DltHomography's. H_start must
+// keep every ray on its side (the sine cannot tell a ray from its
+// antipode). The DLT
 // minimizes an algebraic error instead, a poor stand-in on few points in
 // groups: seven points in groups of five and two leave one 12–30 px off the
 // DLT through all of them and off every four-point sample's, where the
