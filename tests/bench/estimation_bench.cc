@@ -27,8 +27,22 @@ EstimationProblem SceneWithPoints(int num_points) {
   return RenderEstimationProblem(scene).value();
 }
 
-void BM_Estimate(benchmark::State& state, bool refine) {
-  const EstimationProblem problem = SceneWithPoints(static_cast<int>(state.range(0)));
+// A planar scene of `num_points` points, 0.5 px of noise: with fewer than
+// eight, the plane's linear fits are refined on the transfer error too.
+EstimationProblem PlaneWithPoints(int num_points) {
+  RandomSceneOptions options;
+  options.min_points = num_points;
+  options.max_points = num_points;
+  options.planar_probability = 1.0;
+  options.max_focal_error = 0.0;
+  SyntheticScene scene = GenerateRandomScene(42 + num_points, options);
+  scene.noise = {NoiseDistribution::kGaussian, 0.5, 7};
+  return RenderEstimationProblem(scene).value();
+}
+
+void BM_Estimate(benchmark::State& state, bool refine, bool planar = false) {
+  const int n = static_cast<int>(state.range(0));
+  const EstimationProblem problem = planar ? PlaneWithPoints(n) : SceneWithPoints(n);
   EstimationOptions options;
   options.refine = refine;
   int iterations = 0;
@@ -43,6 +57,7 @@ void BM_Estimate(benchmark::State& state, bool refine) {
 
 void BM_EstimateLinear(benchmark::State& state) { BM_Estimate(state, false); }
 void BM_EstimateRefined(benchmark::State& state) { BM_Estimate(state, true); }
+void BM_EstimateRefinedPlane(benchmark::State& state) { BM_Estimate(state, true, true); }
 
 // OpenCV's pipeline alone: five-point RANSAC and cheirality on the points
 // lifted to the virtual plane (the lifting is included, as in ours).
@@ -68,6 +83,7 @@ void BM_OpenCvEssentialRecoverPose(benchmark::State& state) {
 
 BENCHMARK(BM_EstimateLinear)->Arg(9)->Arg(50)->Arg(200)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EstimateRefined)->Arg(9)->Arg(50)->Arg(200)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EstimateRefinedPlane)->Arg(5)->Arg(7)->Arg(9)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OpenCvEssentialRecoverPose)->Arg(9)->Arg(50)->Arg(200)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
