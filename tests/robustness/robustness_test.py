@@ -793,7 +793,7 @@ def test_memory(arguments, results, requests):
 
 
 def test_protocol(arguments, results, requests):
-    """Item 9: pipelining, half-close, other methods, solver_failed margins, echoes."""
+    """Item 9: pipelining, half-close, other methods, an uncertified plan's margins, echoes."""
     server = Server(arguments.server)
     try:
         sock = socket.create_connection(("127.0.0.1", server.port), timeout=10)
@@ -820,14 +820,21 @@ def test_protocol(arguments, results, requests):
         results.figure("protocol.other_methods", methods)
         results.expect(all(s == 405 and allow for s, allow in methods.values()), "OPTIONS, PROPFIND, TRACE: 405 "
                        "with Allow")
+        # Valid, and no path certifies: the scene is 1e-300 m across. Ipopt
+        # used to meet invalid numbers there at once (solver_failed); since
+        # the max-min planner starts its rounds where every atom is defined,
+        # it runs into the time limit instead. Either way the service's 422
+        # for an uncertified plan is the same code path, with the plan's
+        # status and its margins.
         failing = requests.dice()
-        failing["scale"]["distance_m"] = 1e-300  # valid, and Ipopt meets invalid numbers
+        failing["scale"]["distance_m"] = 1e-300
         status, _, data, _ = post(server.port, failing)
         problem = json.loads(data) if data.startswith(b"{") else {}
-        results.figure("protocol.solver_failed", {"status": status, "code": problem.get("code"),
-                                                  "has_margins": "margins" in problem})
-        results.expect(status == 422 and problem.get("code") == "solver_failed" and "margins" in problem,
-                       "a solver_failed 422 carries margins")
+        results.figure("protocol.uncertified", {"status": status, "code": problem.get("code"),
+                                                "has_margins": "margins" in problem})
+        results.expect(status == 422 and problem.get("code") in ("solver_failed", "time_limit") and
+                       problem.get("plan_status") == problem.get("code") and "margins" in problem,
+                       "an uncertified plan's 422 (%s) carries its plan_status and margins" % problem.get("code"))
         echoed = requests.dice()
         echoed["planner"]["method"] = "x" * 1000000  # 1 MB, under the 1 MiB body limit
         status, _, data, _ = post(server.port, echoed)
