@@ -15,25 +15,14 @@
 namespace vsplan {
 namespace {
 
-// A general (non-planar) scene of `num_points` points, 0.5 px of noise.
-EstimationProblem SceneWithPoints(int num_points) {
+// A scene of `num_points` points, 0.5 px of noise: general (non-planar), or
+// planar (with fewer than eight points the plane's linear fits are then
+// refined on the transfer error too).
+EstimationProblem SceneWithPoints(int num_points, bool planar = false) {
   RandomSceneOptions options;
   options.min_points = num_points;
   options.max_points = num_points;
-  options.planar_probability = 0.0;
-  options.max_focal_error = 0.0;
-  SyntheticScene scene = GenerateRandomScene(42 + num_points, options);
-  scene.noise = {NoiseDistribution::kGaussian, 0.5, 7};
-  return RenderEstimationProblem(scene).value();
-}
-
-// A planar scene of `num_points` points, 0.5 px of noise: with fewer than
-// eight, the plane's linear fits are refined on the transfer error too.
-EstimationProblem PlaneWithPoints(int num_points) {
-  RandomSceneOptions options;
-  options.min_points = num_points;
-  options.max_points = num_points;
-  options.planar_probability = 1.0;
+  options.planar_probability = planar ? 1.0 : 0.0;
   options.max_focal_error = 0.0;
   SyntheticScene scene = GenerateRandomScene(42 + num_points, options);
   scene.noise = {NoiseDistribution::kGaussian, 0.5, 7};
@@ -41,8 +30,7 @@ EstimationProblem PlaneWithPoints(int num_points) {
 }
 
 void BM_Estimate(benchmark::State& state, bool refine, bool planar = false) {
-  const int n = static_cast<int>(state.range(0));
-  const EstimationProblem problem = planar ? PlaneWithPoints(n) : SceneWithPoints(n);
+  const EstimationProblem problem = SceneWithPoints(static_cast<int>(state.range(0)), planar);
   EstimationOptions options;
   options.refine = refine;
   int iterations = 0;
