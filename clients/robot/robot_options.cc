@@ -38,6 +38,8 @@ const char* const kRobotUsage =
     "  --obstacle-guard on|off  keep the camera out of the plan's obstacle spheres from the robot's\n"
     "                         kinematics (the simulator: its odometry), whatever the vision says (default on)\n"
     "  --lambda1, --lambda2   gains (1/s) of the offline clock (default 0.5, 2); the service sends its own\n"
+    "  --integral-factor F    on the final reference, the integral gain F x lambda2^2 that follows a\n"
+    "                         moving target without lag (default 0.25: critically damped; 0: none)\n"
     "  --max-linear-mps V     twist saturation (default 1)\n"
     "  --max-angular-radps W  (default 1.5708)\n"
     "  --watchdog-periods N   zero twist when no reference for N periods (default 5)\n"
@@ -224,6 +226,7 @@ std::map<std::string, Setter> ValueSetters() {
        }},
       {"lambda1", PositiveNumber([](RobotOptions& o) -> double& { return o.lambda1; })},
       {"lambda2", PositiveNumber([](RobotOptions& o) -> double& { return o.lambda2; })},
+      {"integral-factor", NonNegativeNumber([](RobotOptions& o) -> double& { return o.controller.integral_factor; })},
       {"max-linear-mps", PositiveNumber([](RobotOptions& o) -> double& { return o.controller.limits.max_linear_mps; })},
       {"max-angular-radps",
        PositiveNumber([](RobotOptions& o) -> double& { return o.controller.limits.max_angular_radps; })},

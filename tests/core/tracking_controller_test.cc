@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "tracking_test_support.h"
@@ -141,6 +142,72 @@ TEST(TrackingControllerTest, PbvsGoesStraightToThePlansEndPose) {
   EXPECT_LT(RotationErrorDeg(sim.pose().R_initial_camera, plan.scene.R_initial_desired), 0.05);
   // The camera centre stays on the straight line to the end pose.
   EXPECT_LT(max_off_line, 1e-3 * (goal - start).norm());
+}
+
+// A target on a conveyor, 1 cm/s across the view (start frame): the desired
+// camera moves with it, T_start_desired translated by tau v. The law's
+// gain is 3/s: a proportional law lags by 3.3 mm.
+struct DriftRun {
+  RobotState state = RobotState::kIdle;
+  double final_time_s = 0.0;
+  double final_error_m = 0.0;  // the camera centre from the drifted desired one
+  double final_error_deg = 0.0;
+};
+
+DriftRun RunDrifting(ControlLaw law, double integral_factor) {
+  const TrackedPlan plan = BentPathPlan(PinholeCamera());
+  Disturbances drift;
+  drift.target_drift_mps = Eigen::Vector3d(0.01, 0.0, 0.0);
+  EyeInHandSimulator sim(plan.scene.camera.intrinsics(), plan.scene.points_initial, PixelNoise{}, MotionPose{},
+                         drift);
+  sim.BeginExecution();
+  ControllerOptions options;
+  options.law = law;
+  options.integral_factor = integral_factor;
+  TrackingController controller(plan, options);
+  DriftRun run;
+  for (int k = 0; k < 4000 && !IsFinalState(run.state); ++k) {
+    const ControlStep step = controller.Step(sim.Observe().pixels, Clock(k, 1.0, 3.0));
+    run.state = step.state;
+    sim.Apply(step.twist, kPeriodS);
+  }
+  run.final_time_s = sim.time_s();
+  const Eigen::Vector3d desired = plan.scene.t_initial_desired + sim.TargetOffsetM();
+  run.final_error_m = (sim.pose().t_initial_camera - desired).norm();
+  run.final_error_deg = RotationErrorDeg(sim.pose().R_initial_camera, plan.scene.R_initial_desired);
+  return run;
+}
+
+TEST(TrackingControllerTest, AMovingTargetIsFollowedWithoutLagByTheIntegral) {
+  for (const ControlLaw law : {ControlLaw::kTracking, ControlLaw::kIbvs, ControlLaw::kPbvs}) {
+    SCOPED_TRACE(std::string(ControlLawName(law)));
+    // The proportional law alone trails the target by v / lambda2 = 3.3 mm
+    // (the removable error never vanishes: no convergence in 40 s).
+    const DriftRun proportional = RunDrifting(law, 0.0);
+    EXPECT_EQ(proportional.state, RobotState::kTracking);
+    EXPECT_NEAR(proportional.final_error_m, 0.01 / 3.0, 0.6e-3);
+    // With the integral the lag goes: converged, on the moving view.
+    const DriftRun integral = RunDrifting(law, 0.25);
+    EXPECT_EQ(integral.state, RobotState::kConverged);
+    EXPECT_LT(integral.final_error_m, 0.3e-3);
+    EXPECT_LT(integral.final_error_deg, 0.05);
+  }
+}
+
+TEST(TrackingControllerTest, TheIntegralKeepsAStillTargetsArrival) {
+  // The undershoot is e^-2 of the error left at the final reference and
+  // decays at lambda2 / 2: the arrival is as exact, and at most a few
+  // seconds later than the proportional law's.
+  const TrackedPlan plan = BentPathPlan(PinholeCamera());
+  for (const double factor : {0.0, 0.25}) {
+    ControllerOptions options;
+    options.law = ControlLaw::kIbvs;
+    options.integral_factor = factor;
+    const LoopResult run = RunLoop(plan, options, 3000);
+    EXPECT_EQ(run.state, RobotState::kConverged);
+    EXPECT_LT((run.final_pose.t_initial_camera - plan.scene.t_initial_desired).norm(), 1e-3);
+    EXPECT_LT(run.steps, 1500);
+  }
 }
 
 std::vector<std::optional<Eigen::Vector2d>> InitialView(const TrackedPlan& plan) {

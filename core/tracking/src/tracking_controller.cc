@@ -69,6 +69,7 @@ TrackingController::TrackingController(TrackedPlan plan, const ControllerOptions
     : plan_(std::move(plan)), options_(options) {
   VSPLAN_CHECK(!ValidateTrackedPlan(plan_).has_value());
   VSPLAN_CHECK(options_.min_features >= 1 && options_.convergence_window >= 1);
+  VSPLAN_CHECK(options_.integral_factor >= 0.0 && std::isfinite(options_.integral_factor));
   VSPLAN_CHECK(options_.limits.max_linear_mps > 0.0 && options_.limits.max_angular_radps > 0.0);
   EvaluatePlannedFeatures(plan_, 1.0, &desired_);
   pose_estimate_ = PlannedPoseAndRate(plan_, 0.0).pose;
@@ -269,20 +270,44 @@ ControlStep TrackingController::StepImage(std::span<const std::optional<Eigen::V
   const TwistDofs dofs = Dofs();
   CameraTwist twist;
   if (options_.law == ControlLaw::kPbvs) {
-    twist = PbvsTwist(pose_estimate_, desired_.pose, plan_.metres_per_unit, reference->lambda2_per_s);
+    twist = FinalTwist(PbvsTwist(pose_estimate_, desired_.pose, plan_.metres_per_unit, 1.0), *reference);
   } else if (to_desired) {
-    twist = IbvsTwist(usable_.current, usable_.planned, usable_.depths, reference->lambda2_per_s, dofs);
+    twist = FinalTwist(IbvsTwist(usable_.current, usable_.planned, usable_.depths, 1.0, dofs), *reference);
   } else {
     twist = TrackingTwist(usable_.current, usable_.planned, usable_.derivative, usable_.depths,
                           PathRate(reference->lambda1_per_s, step.w), reference->lambda2_per_s, dofs);
   }
   GuardAndSaturate(twist, kinematic, &step);
+  if (step.saturation < 1.0 || step.guarded) UndoIntegralAdvance();
   if (to_desired && ConvergedAfter(measured, *planned)) {
     state_ = RobotState::kConverged;
     step.twist = CameraTwist{};
   }
   step.state = state_;
   return step;
+}
+
+CameraTwist TrackingController::FinalTwist(const CameraTwist& unit_gain_twist, const ReferenceClock& reference) {
+  const double lambda = reference.lambda2_per_s;
+  const Eigen::Matrix3d& R_initial_camera = pose_estimate_.R_initial_camera;
+  // The first final step has no interval behind it; a late reference (an
+  // interval beyond the watchdog's) is not integrated over its whole gap.
+  const double dt_s = integral_time_s_ ? std::clamp(reference.t_s - *integral_time_s_, 0.0, 0.1) : 0.0;
+  integral_time_s_ = reference.t_s;
+  last_integral_advance_ << R_initial_camera * unit_gain_twist.linear_camera_mps,
+      R_initial_camera * unit_gain_twist.angular_camera_radps;
+  last_integral_advance_ *= dt_s;
+  twist_integral_ += last_integral_advance_;
+  const double mu = options_.integral_factor * lambda * lambda;
+  const Eigen::Matrix3d R_camera_initial = R_initial_camera.transpose();
+  return CameraTwist{lambda * unit_gain_twist.linear_camera_mps + mu * (R_camera_initial * twist_integral_.head<3>()),
+                     lambda * unit_gain_twist.angular_camera_radps +
+                         mu * (R_camera_initial * twist_integral_.tail<3>())};
+}
+
+void TrackingController::UndoIntegralAdvance() {
+  twist_integral_ -= last_integral_advance_;
+  last_integral_advance_.setZero();
 }
 
 bool TrackingController::PoseConvergedAfter(const ControlStep& step) {

@@ -81,6 +81,31 @@
 // classic IBVS keeps all six components, at depths of metres_per_unit along
 // the bearings.
 //
+// A moving target (Chaumette & Hutchinson 2006, Part I, "Target tracking"):
+// the image error then obeys de/dt = L v + de/dt|target, and a proportional
+// law lags a target moving at constant speed by (de/dt|target) / lambda2
+// (4 mm/s at lambda2 = 2/s: 2 mm, several pixels); it never says converged.
+// On the final reference the image laws and PBVS therefore carry an integral
+// estimate of that term, in twist space:
+//   v = lambda2 u + mu R_camera_initial J,   u = the law's twist at unit
+//   gain (-L^+ e for IBVS), J = the integral of R_initial_camera u dt, mu =
+//   integral_factor * lambda2^2.
+// J is kept in the plan's initial frame (the target's: the camera's
+// orientation is the pose refined from the view), not the camera's: a
+// conveyor's velocity is constant there, and PBVS keeps its straight line
+// (the integral of a centre moving on a line lies on the line).
+// With L known, de/dt = -lambda2 e - mu (integral of e): the poles are the
+// roots of s^2 + lambda2 s + mu, critically damped (a double pole at
+// -lambda2 / 2) at the default factor 1/4; a target at constant speed is
+// followed without lag, and a still one is reached with an undershoot of
+// e^-2 = 13.5 % of the error the final reference began with. With the
+// depths off by a factor k the poles are those of s^2 + k lambda2 s + k mu:
+// stable for every k > 0. The integral only grows while the twist is neither
+// saturated nor changed by the obstacle guard (conditional integration, no
+// wind-up), and each controller (each execution, each revision) begins with
+// J = 0. Time is the reference clock's (its t_s); the pose mode has none (it
+// regulates a kinematic pose, which a moving target does not move).
+//
 // Depths (Shen–Chesi (44), feature_depth.h): the current camera pose is
 // refined from the current view on the plan's structure h_j (PnP by
 // Gauss–Newton, warm-started from the previous step's pose), and the planned
@@ -134,6 +159,9 @@ struct ControllerOptions {
   // kCurrentView: refine the pose from the view, the planned pose when that
   // fails; kPlannedPose: always the planned pose (for comparison).
   DepthSource depth_source = DepthSource::kCurrentView;
+  // mu = integral_factor * lambda2^2 on the final reference (see above);
+  // 0: the proportional law alone.
+  double integral_factor = 0.25;
   bool obstacle_guard = true;  // with kinematics (Step's T_start_camera)
   ObstacleGuardOptions guard;
   // Pose mode: converged within these of the plan's end pose (kinematic).
@@ -203,6 +231,11 @@ class TrackingController {
                      ControlStep* step);
   void EstimateDepths(const PlannedFeatures& planned, ControlStep* step);
   bool ConvergedAfter(std::span<const std::optional<Eigen::Vector2d>> measured, const PlannedFeatures& planned);
+  // The final reference's law: lambda2 u + mu J (see above), J advanced by
+  // u dt; the caller undoes the advance when the twist is then saturated or
+  // guarded (UndoIntegralAdvance).
+  CameraTwist FinalTwist(const CameraTwist& unit_gain_twist, const ReferenceClock& reference);
+  void UndoIntegralAdvance();
   // Per usable feature, its part of L L^+ (s - s_p) in pixels (the law's
   // components only).
   std::vector<Eigen::Vector2d> RemovableErrorPx() const;
@@ -227,6 +260,11 @@ class TrackingController {
   int window_next_ = 0;
   int window_filled_ = 0;
   int pose_steps_within_ = 0;  // consecutive final steps within the pose bounds
+  // The final reference's integral J of the unit-gain twist (plan's initial
+  // frame, m and rad) and the reference time of its last step.
+  Vector6d twist_integral_ = Vector6d::Zero();
+  Vector6d last_integral_advance_ = Vector6d::Zero();
+  std::optional<double> integral_time_s_;
 };
 
 }  // namespace vsplan
