@@ -222,6 +222,8 @@ KnownMotionEstimate DecodeBelief(JobReader& read, const json& belief) {
     uncertainty.translation_m = uncertainty.translation_with_calibration_m = *translation;
     decoded.uncertainty = uncertainty;
   }
+  if (const json* translates = read.Member(belief, "target_translates", at, false))
+    decoded.target_translates = translates->is_boolean() && translates->get<bool>();
   decoded.separated = true;
   return decoded;
 }
@@ -265,6 +267,11 @@ json EncodeBelief(const KnownMotionEstimate& belief) {
           {"rotation_sigma_deg", sigma ? json(sigma->rotation_with_calibration_deg) : json(nullptr)},
           {"translation_sigma_m", sigma ? json(sigma->translation_with_calibration_m) : json(nullptr)},
           {"rms_px", belief.rms_px},
+          {"target_translates", belief.target_translates},
+          // Where the target had moved at the latest view (start frame).
+          {"target_offset_m", belief.target_translates && !belief.views.empty()
+                                  ? Vector(belief.views.back().target_offset_m)
+                                  : json(nullptr)},
           {"hypothesis", EncodeHypothesis(belief.hypotheses.at(belief.chosen).refined)}};
 }
 

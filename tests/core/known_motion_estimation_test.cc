@@ -563,6 +563,67 @@ TEST(KnownMotionEstimation, KnownDistanceHoldsTheScale) {
   EXPECT_FALSE(estimate->uncertainty->metres_per_unit.has_value());
 }
 
+// The target translated by 3 % of its distance (across the view) between
+// the start and the probe — a conveyor, a part pushed: the kinematics report
+// the camera in the world, the probe's pixels see it relative to the moved
+// target. On a still target the views and the kinematics disagree far beyond
+// their noise: no fit. On a translating target (the kinematic rotation only,
+// the stated distance the scale) the probe still separates the hypotheses,
+// on the true minimum, and the offset it finds is the target's.
+TEST(KnownMotionEstimation, ATargetThatTranslatedDuringTheProbeIsSettledByTheRotationAndTheDistance) {
+  std::uint64_t seed = 275000;
+  int separated = 0, wrong = 0, still_fits = 0;
+  for (int scene = 0; scene < kScenes; ++scene, ++seed) {
+    Trial trial = AmbiguousTrial({12, 0.0, 0.3, 0.0}, &seed);
+    const Eigen::Vector3d offset_m = 0.03 * trial.target_center_m.z() * Eigen::Vector3d(0.6, 0.8, 0.0);
+    const TruePose probe = LateralProbe(trial, kProbeRatio);
+    // The pixels of the camera relative to the moved target; the kinematics
+    // report its pose in the world.
+    KnownMotionView view = ReportView(&trial, {probe.R_start_view, probe.t_start_view_m - offset_m});
+    view.t_start_view_m += offset_m;
+    KnownMotionProblem problem = ProblemOf(trial, {view});
+    problem.camera_distance_m = trial.scene.t_initial_desired_m.norm();
+    const Result<KnownMotionEstimate> still = EstimateWithKnownMotion(problem);
+    ASSERT_TRUE(still.ok()) << still.error().message;
+    still_fits += still->fits ? 1 : 0;
+    problem.target_translates = true;
+    const Result<KnownMotionEstimate> translating = EstimateWithKnownMotion(problem);
+    ASSERT_TRUE(translating.ok()) << translating.error().message;
+    EXPECT_TRUE(translating->target_translates);
+    EXPECT_TRUE(translating->fits) << "seed " << seed;
+    if (!translating->separated) continue;
+    ++separated;
+    const bool on_truth = RotationErrorDeg(translating->R_start_desired, trial.scene.R_initial_desired) <=
+                          kMaxErrorSigmas * translating->uncertainty->rotation_with_calibration_deg;
+    if (!on_truth) {
+      ++wrong;
+      continue;
+    }
+    ExpectSeparatedNearTheTruth(trial, *translating);
+    EXPECT_LT((translating->views.front().target_offset_m - offset_m).norm(), 0.25 * offset_m.norm())
+        << "seed " << seed;
+  }
+  std::printf("a target translated during the probe: the still model fits %d of %d; the translating one "
+              "separates %d, %d on another minimum\n",
+              still_fits, kScenes, separated, wrong);
+  // A lateral probe's known translation absorbs a small offset in the
+  // rare scene; the rest refute a still target.
+  EXPECT_LE(still_fits, kScenes / 10);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GE(separated, kScenes * 3 / 4);
+}
+
+TEST(KnownMotionEstimation, ATranslatingTargetNeedsAStatedDistance) {
+  std::uint64_t seed = 276000;
+  auto [trial, view] = ProbeAmbiguous(&seed);
+  KnownMotionProblem problem = ProblemOf(trial, {view});
+  problem.target_translates = true;
+  const Result<KnownMotionEstimate> estimate = EstimateWithKnownMotion(problem);
+  ASSERT_FALSE(estimate.ok());
+  EXPECT_EQ(estimate.error().code, ErrorCode::kInvalidScale);
+  EXPECT_EQ(estimate.error().field, "/camera_distance_m");
+}
+
 // Pixels with 1 px of noise declared at 0.1 px: no minimum fits, and the
 // estimator says so rather than separate.
 TEST(KnownMotionEstimation, NoiseDeclaredTooLowDoesNotFit) {

@@ -96,6 +96,77 @@ TEST(PlanNextRevision, AnAmbiguousPlaneIsProbedSettledAndPlannedFromTheProbe) {
   EXPECT_EQ(settled, probed);
 }
 
+// The target moved 30 mm (a conveyor at 1 cm/s over a 3 s probe) while the
+// robot probed: the kinematics report the camera in the world, the probe's
+// view sees the moved target. A still target does not fit those views; with
+// the request's distance the translating model settles the hypotheses on the
+// kinematic rotation, finds the target's offset, and plans from the probe
+// pose to the desired camera of the target where it now is.
+TEST(PlanNextRevision, ATargetThatMovedDuringTheProbeIsSettledWithTheStatedDistance) {
+  const Eigen::Vector3d offset_m(0.018, 0.024, 0.0);
+  int probed = 0, settled = 0, refused_unscaled = 0, translating = 0;
+  for (const ProbeTestScene& scene : probe_test::ProbeTestScenes(8)) {
+    SCOPED_TRACE("seed " + std::to_string(scene.seed));
+    const SyntheticScene& truth = scene.hypotheses.truth;
+    NextRevisionInput input = InputOf(scene);
+    const Result<NextRevision> first = PlanNextRevision(input);
+    if (!first.ok() || first->kind != RevisionKind::kProbe) continue;
+    ++probed;
+    Eigen::Isometry3d T_start_probe = Eigen::Isometry3d::Identity();
+    T_start_probe.linear() = first->probe->R_start_probe;
+    T_start_probe.translation() = first->probe->t_start_probe;
+    Eigen::Isometry3d T_target_probe = T_start_probe;  // relative to the target where it began
+    T_target_probe.translation() -= offset_m;
+    LoopView view = TrueView(truth, T_target_probe);
+    view.T_start_view = T_start_probe;
+    input.views = {view};
+    // Without a stated distance nothing fixes a translating target's scale:
+    // the still target's verdict stands, and mostly it does not fit (an
+    // offset along the probe's own translation is a scale error no view
+    // refutes).
+    input.problem.camera_distance_m.reset();
+    const Result<NextRevision> unscaled = PlanNextRevision(input);
+    if (!unscaled.ok()) {
+      ++refused_unscaled;
+      EXPECT_EQ(unscaled.error().code, ErrorCode::kProbeNotSeparating);
+    } else {
+      EXPECT_FALSE(unscaled->belief->target_translates);
+    }
+
+    input.problem.camera_distance_m = truth.t_initial_desired_m.norm();
+    const Result<NextRevision> second = PlanNextRevision(input);
+    ASSERT_TRUE(second.ok()) << second.error().message;
+    ASSERT_TRUE(second->belief.has_value());
+    EXPECT_TRUE(second->belief->separated) << second->belief->reason;
+    if (second->run.plan.status == PlanStatus::kCertified) ++settled;
+    if (!second->belief->target_translates) {
+      // A still target that fits these views (a plane by few points absorbs
+      // the offset): what the views cannot tell apart.
+      std::printf("seed %llu: a still target fits, %.2f deg from the truth\n",
+                  static_cast<unsigned long long>(scene.seed),
+                  DegreesBetween(second->belief->R_start_desired, truth.R_initial_desired));
+      continue;
+    }
+    ++translating;
+    EXPECT_LT((second->belief->views.front().target_offset_m - offset_m).norm(), 1e-3);
+    ASSERT_TRUE(second->belief->views.front().target_offset_sigma_m.has_value());
+    // Relative to the target where it began: the truth.
+    EXPECT_LT(DegreesBetween(second->belief->R_start_desired, truth.R_initial_desired), 0.1);
+    EXPECT_LT((second->belief->t_start_desired - truth.t_initial_desired_m).norm(),
+              1e-3 * truth.t_initial_desired_m.norm());
+    // The plan ends at the desired camera of the moved target.
+    const Eigen::Vector3d t_start_end = T_start_probe * second->run.scene.t_initial_desired;
+    EXPECT_LT((t_start_end - (truth.t_initial_desired_m + offset_m)).norm(), 1e-3 * truth.t_initial_desired_m.norm());
+  }
+  std::printf("a target moved during the probe: %d of 8 scenes probed, %d settled and certified, %d of them as a "
+              "translating target; %d refused without a distance\n",
+              probed, settled, translating, refused_unscaled);
+  EXPECT_GE(probed, 5);
+  EXPECT_GE(2 * refused_unscaled, probed);
+  EXPECT_EQ(settled, probed);
+  EXPECT_GT(2 * translating, probed);
+}
+
 TEST(PlanNextRevision, AReplanFromAMovingStartLeavesAtTheRobotsVelocity) {
   // The first of the probe tests' scenes that is probed.
   std::optional<ProbeTestScene> scene;

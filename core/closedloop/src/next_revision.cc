@@ -8,6 +8,7 @@
 #include "vsplan/core/closedloop/frame_change.h"
 #include "vsplan/core/closedloop/hypothesis_scenes.h"
 #include "vsplan/core/estimation/known_motion_views.h"
+#include "vsplan/core/geometry/rotation.h"
 #include "vsplan/core/planners/plan_camera_motion.h"
 
 namespace vsplan {
@@ -141,8 +142,12 @@ void RenameCorrespondences(const std::vector<int>& correspondences, PlanningScen
 // inlier.
 void IndexAsTheRequest(const KnownMotionEstimate& belief, const RevisionStart& start,
                        const std::vector<int>& correspondences, RelativePoseEstimate* estimate) {
+  // A translating target: the camera relative to it is the kinematic pose
+  // less the target's offset at the latest view.
+  const Eigen::Vector3d target_offset_m =
+      belief.target_translates && !belief.views.empty() ? belief.views.back().target_offset_m : Eigen::Vector3d::Zero();
   const EstimateInView in_view =
-      ExpressInView(belief, start.T_start_camera.linear(), start.T_start_camera.translation());
+      ExpressInView(belief, start.T_start_camera.linear(), start.T_start_camera.translation() - target_offset_m);
   const std::size_t count = in_view.target_model_desired.size();
   std::vector<Eigen::Vector3d> points(count);
   std::vector<bool> inliers(count, false);
@@ -208,8 +213,9 @@ bool RefutesDistance(const KnownMotionEstimate& measured, double stated_distance
 // (a user off by 20 %) loses to the measurement; one it does not refute
 // fixes the scale (kFixedDistance), as does any stated distance when the
 // views fix no scale at all.
-Result<KnownMotionEstimate> EstimateOnViews(const NextRevisionInput& input, const RelativePoseEstimate& two_view,
-                                            const EstimationOptions& options) {
+Result<KnownMotionEstimate> EstimateOnStillTarget(const NextRevisionInput& input,
+                                                  const RelativePoseEstimate& two_view,
+                                                  const EstimationOptions& options) {
   KnownMotionProblem problem = KnownMotionProblemOf(input, two_view);
   Result<KnownMotionEstimate> measured = EstimateWithKnownMotion(problem, options);
   const std::optional<double> stated = input.problem.camera_distance_m;
@@ -233,6 +239,54 @@ bool BeliefStands(const NextRevisionInput& input, const KnownMotionEstimate& ref
   if (!input.belief || !refined.fits || refined.degeneracy != KnownMotionDegeneracy::kNone) return false;
   const KnownMotionHypothesis& from_belief = refined.hypotheses.at(0);
   return refined.chosen == 0 || from_belief.same_minimum_as == refined.chosen;
+}
+
+// The views on a target that may have translated (known_motion_estimation.h,
+// target_translates): the kinematics' rotations only, the stated distance
+// the scale.
+Result<KnownMotionEstimate> EstimateOnTranslatingTarget(const NextRevisionInput& input,
+                                                        const RelativePoseEstimate& two_view,
+                                                        const EstimationOptions& options) {
+  KnownMotionProblem problem = KnownMotionProblemOf(input, two_view);
+  problem.target_translates = true;
+  problem.camera_distance_m = input.problem.camera_distance_m;
+  return EstimateWithKnownMotion(problem, options);
+}
+
+bool Settles(const NextRevisionInput& input, const Result<KnownMotionEstimate>& estimate) {
+  return estimate.ok() && estimate->fits && (estimate->separated || BeliefStands(input, estimate.value()));
+}
+
+// The estimate on the robot's views: on a still target first. When that
+// does not settle it — typically the views do not fit: the kinematics'
+// translation and the views disagree beyond their noise, a target that
+// moved (a conveyor, a part pushed) or a kinematic fault — and the request
+// states a distance, on a translating target (known_motion_estimation.h,
+// target_translates: the kinematics' rotations only, the stated distance
+// the scale), taken when it settles the estimate; it says so
+// (target_translates, the offset it found with its sigma). Once taken it
+// stays for the execution's later views. Without a stated distance nothing
+// fixes a translating target's scale, and the still target's verdict
+// stands.
+//
+// Not detected: a target's motion that a still target absorbs — the views
+// of a plane by few points fit a still target at a slightly wrong pose
+// (a 30 mm offset, 3 degrees: next_revision_test), or an offset along the
+// known translation, a scale error no view refutes. The offset's sigma
+// (calibration included) is then as large as the offset: the views cannot
+// tell, and the replans' estimate checks see the motion as it grows.
+Result<KnownMotionEstimate> EstimateOnViews(const NextRevisionInput& input, const RelativePoseEstimate& two_view,
+                                            const EstimationOptions& options) {
+  const bool can_translate = input.problem.camera_distance_m.has_value();
+  if (input.belief && input.belief->target_translates && can_translate)
+    return EstimateOnTranslatingTarget(input, two_view, options);
+  Result<KnownMotionEstimate> still = EstimateOnStillTarget(input, two_view, options);
+  if (!can_translate || Settles(input, still)) return still;
+  Result<KnownMotionEstimate> translating = EstimateOnTranslatingTarget(input, two_view, options);
+  if (Settles(input, translating)) return translating;
+  if (still.ok() && translating.ok() && !translating->reason.empty())
+    still->reason += "; as a translating target (the kinematics' rotations, the stated distance): " + translating->reason;
+  return still;
 }
 
 }  // namespace

@@ -157,9 +157,12 @@ bool SameMinimum(const Context& context, const Candidate& better, const Candidat
 
 // The residual degrees of freedom of a fit: two per observation of an
 // inlier, less its point's parameters, the plane's and the desired pose's
-// (a known view's six parameters and its prior's six residuals cancel).
+// (a known view's six parameters and its prior's six residuals cancel; for
+// a translating target its prior has three, the rotation's).
 int ResidualDof(const Context& context, const Candidate& candidate) {
-  int dof = -PoseParameterCount(context.observations.views[kDesiredView].freedom) - (candidate.planar ? 3 : 0);
+  const int free_translations = context.problem.target_translates ? 3 * static_cast<int>(context.problem.views.size()) : 0;
+  int dof = -PoseParameterCount(context.observations.views[kDesiredView].freedom) - (candidate.planar ? 3 : 0) -
+            free_translations;
   for (int j : IndicesOf(candidate.inliers)) {
     dof += 2 * static_cast<int>(ViewsSeeing(context.observations, j).size()) - (candidate.planar ? 2 : 3);
   }
@@ -209,7 +212,7 @@ std::vector<KnownViewEstimate> ReportedViews(const KnownMotionProblem& problem) 
   for (const KnownMotionView& view : problem.views) {
     const int measured = static_cast<int>(
         std::count_if(view.pixels.begin(), view.pixels.end(), [](const auto& pixel) { return pixel.has_value(); }));
-    views.push_back({view.R_start_view, view.t_start_view_m, measured});
+    views.push_back({view.R_start_view, view.t_start_view_m, measured, Eigen::Vector3d::Zero(), std::nullopt});
   }
   return views;
 }
@@ -223,7 +226,10 @@ std::pair<KnownMotionDegeneracy, std::string> DegeneracyOf(const KnownMotionProb
     if (measured[k].features_measured < kMinKnownViewFeatures) continue;
     counted = true;
     const KnownMotionView& view = problem.views[k];
-    baseline = baseline || view.t_start_view_m.norm() > kMinBaselineSigmas * TranslationSigmaM(view);
+    // A translating target: the camera's baseline relative to it is not
+    // what the kinematics report; the fit shows what the views separate.
+    baseline = baseline || problem.target_translates ||
+               view.t_start_view_m.norm() > kMinBaselineSigmas * TranslationSigmaM(view);
   }
   if (!counted) {
     return {KnownMotionDegeneracy::kTooFewFeatures,
@@ -260,6 +266,7 @@ KnownMotionEstimate Unrefined(const Context& context, KnownMotionDegeneracy dege
   estimate.degeneracy = degeneracy;
   estimate.reason = std::move(reason);
   estimate.metric = problem.camera_distance_m.has_value();
+  estimate.target_translates = problem.target_translates;
   for (size_t h = 0; h < problem.hypotheses.size(); ++h) {
     KnownMotionHypothesis reported;
     reported.refined = problem.hypotheses[h];
@@ -339,11 +346,28 @@ std::string NotSeparated(const Context& context, const std::vector<const Candida
   return "";
 }
 
+// A translating target's offset at known view k: the reported translation
+// less the refined one, with the sigma of both (each per component; the
+// RMS over the three is sqrt(3) sigma).
+KnownViewEstimate WithTargetOffset(const Context& context, const Candidate& chosen, size_t k, KnownViewEstimate view) {
+  const KnownMotionView& reported = context.problem.views[k];
+  view.target_offset_m = reported.t_start_view_m - view.t_start_view_m;
+  const std::optional<KnownMotionUncertainty> refined =
+      MultiViewUncertainty(chosen.analysis, kFirstKnownView + static_cast<int>(k), PoseFreedom::kFree,
+                           view.t_start_view_m, HypothesisUnit(context, chosen), context.noise);
+  if (refined) {
+    view.target_offset_sigma_m =
+        std::hypot(refined->translation_with_calibration_m, std::sqrt(3.0) * TranslationSigmaM(reported));
+  }
+  return view;
+}
+
 KnownMotionEstimate Assemble(const Context& context, const std::vector<std::optional<Candidate>>& candidates) {
   const KnownMotionProblem& problem = context.problem;
   const int given = static_cast<int>(problem.hypotheses.size());
   KnownMotionEstimate estimate;
   estimate.metric = true;
+  estimate.target_translates = problem.target_translates;
   std::vector<const Candidate*> order;
   for (int h = 0; h < given; ++h) {
     estimate.hypotheses.push_back(Usable(context, candidates[h])
@@ -389,6 +413,7 @@ KnownMotionEstimate Assemble(const Context& context, const std::vector<std::opti
   for (size_t k = 0; k < estimate.views.size(); ++k) {
     estimate.views[k].R_start_view = chosen.state.poses[kFirstKnownView + k].R_start_view;
     estimate.views[k].t_start_view_m = chosen.state.poses[kFirstKnownView + k].t_start_view;
+    if (problem.target_translates) estimate.views[k] = WithTargetOffset(context, chosen, k, estimate.views[k]);
   }
   estimate.uncertainty = UncertaintyOf(context, chosen);
   return estimate;
@@ -430,8 +455,12 @@ Result<KnownMotionEstimate> EstimateWithKnownMotion(const KnownMotionProblem& pr
   for (size_t h = 0; h < problem.hypotheses.size(); ++h) {
     candidates.push_back(Refined(context, HypothesisStart(context, static_cast<int>(h))));
   }
-  for (KnownMotionCandidate& start : TriangulatedStarts(context)) {
-    candidates.push_back(Refined(context, std::move(start)));
+  // A translating target's known views give no triangulation (their
+  // kinematic baseline is not relative to it).
+  if (!problem.target_translates) {
+    for (KnownMotionCandidate& start : TriangulatedStarts(context)) {
+      candidates.push_back(Refined(context, std::move(start)));
+    }
   }
   if (std::none_of(candidates.begin(), candidates.end(),
                    [&](const std::optional<Candidate>& candidate) { return Usable(context, candidate); })) {

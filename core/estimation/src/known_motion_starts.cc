@@ -233,9 +233,11 @@ MultiViewObservations KnownMotionObservations(const UnifiedCamera& camera, const
                                 problem.camera_distance_m ? PoseFreedom::kFixedDistance : PoseFreedom::kFree,
                                 std::nullopt});
   for (const KnownMotionView& view : problem.views) {
+    // A translating target: the kinematic translation is not the camera's
+    // relative to it, no prior on it (known_motion_estimation.h).
     const ViewPosePrior prior{{view.R_start_view, view.t_start_view_m},
                               noise.pixel_sigma_px / (view.sigma.rotation_deg * kRadiansPerDegree),
-                              noise.pixel_sigma_px / TranslationSigmaM(view)};
+                              problem.target_translates ? 0.0 : noise.pixel_sigma_px / TranslationSigmaM(view)};
     observations.views.push_back({&view.pixels, PoseFreedom::kFree, prior});
   }
   return observations;

@@ -105,6 +105,12 @@ std::optional<Error> ValidateKnownMotionProblem(const KnownMotionProblem& proble
   for (size_t h = 0; h < problem.hypotheses.size(); ++h) {
     if (auto error = ValidateHypothesis(problem.hypotheses[h], static_cast<int>(h))) return error;
   }
+  if (problem.target_translates && !problem.camera_distance_m) {
+    return MakeError(ErrorCode::kInvalidScale,
+                     "a translating target needs camera_distance_m: the kinematics' translation does not measure the "
+                     "camera relative to it, so nothing else fixes the scale",
+                     "/camera_distance_m");
+  }
   if (problem.camera_distance_m && !PositiveFinite(*problem.camera_distance_m)) {
     return MakeError(ErrorCode::kInvalidScale, "camera_distance_m must be a finite positive number of metres",
                      "/camera_distance_m");

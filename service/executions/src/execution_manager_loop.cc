@@ -51,7 +51,9 @@ json EstimateOfBelief(const json& belief) {
           {"metres_per_unit", belief.value("metres_per_unit", json(nullptr))},
           {"rotation_sigma_deg", belief.value("rotation_sigma_deg", json(nullptr))},
           {"translation_sigma_m", belief.value("translation_sigma_m", json(nullptr))},
-          {"rms_px", belief.value("rms_px", json(nullptr))}};
+          {"rms_px", belief.value("rms_px", json(nullptr))},
+          {"target_translates", belief.value("target_translates", false)},
+          {"target_offset_m", belief.value("target_offset_m", json(nullptr))}};
 }
 
 RevisionRecord RecordOf(int number, const std::string& kind, const std::string& reason, const RevisionAnswer& answer,

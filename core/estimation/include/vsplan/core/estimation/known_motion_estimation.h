@@ -123,6 +123,16 @@ struct KnownMotionProblem {
   std::vector<PoseHypothesis> hypotheses;
   // Optional distance between the start and desired camera centres (metres).
   std::optional<double> camera_distance_m;
+  // The target may have translated since the start view (a conveyor, a part
+  // pushed): a known view's kinematic translation is then the camera's in
+  // the world, not relative to the target, and says nothing of the latter —
+  // each known view's translation is free (no prior), its rotation still
+  // held by the kinematics (the target is taken not to turn). The views then
+  // fix no scale: camera_distance_m is required, and the planar hypotheses
+  // are separated by the known rotations and the views' own geometry
+  // alone. No start from the known motion is made (its triangulation would
+  // take the target's motion for parallax).
+  bool target_translates = false;
 };
 
 // A known view's translation is a baseline when it exceeds this many times
@@ -170,6 +180,14 @@ struct KnownViewEstimate {
   Eigen::Matrix3d R_start_view = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t_start_view_m = Eigen::Vector3d::Zero();
   int features_measured = 0;  // correspondences with a pixel in this view
+  // target_translates: how far the target had moved when this view was
+  // taken, the reported translation less the refined one (start frame,
+  // metres; the refined pose is the camera's relative to the target where
+  // it began). Zero otherwise.
+  Eigen::Vector3d target_offset_m = Eigen::Vector3d::Zero();
+  // Its 1-sigma (RMS of its error; the refined translation's, calibration
+  // included, and the kinematics' combined); nullopt when not estimated.
+  std::optional<double> target_offset_sigma_m;
 };
 
 // 1-sigma uncertainty of the chosen minimum, from the information matrix at
@@ -209,6 +227,7 @@ struct KnownMotionEstimate {
   Eigen::Matrix3d R_start_desired = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t_start_desired = Eigen::Vector3d::Zero();
   bool metric = false;
+  bool target_translates = false;             // the problem's model (KnownMotionProblem)
   std::vector<Eigen::Vector3d> points_start;  // one per correspondence (outliers fitted alone too)
   std::vector<bool> inliers;
   std::vector<int> rejected;  // measured in two views or more, and failed the test
@@ -224,7 +243,8 @@ struct KnownMotionEstimate {
 // invalid_camera, invalid_measurement_noise, too_few_correspondences (fewer
 // than 4, or a start or desired view that measures fewer), the pixel errors
 // of pose_estimation.h, invalid_pose_prior for a kinematic pose or sigma
-// ("/views/k/R_start_view", ...), invalid_scale, degenerate_geometry for a
+// ("/views/k/R_start_view", ...), invalid_scale (also a translating target
+// without camera_distance_m), degenerate_geometry for a
 // hypothesis that is not a finite pose with finite points, method_unsupported
 // for one without translation. Preconditions (checked): every view's
 // pixels and every hypothesis' points have one entry per correspondence, and
