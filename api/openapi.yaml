@@ -2133,6 +2133,11 @@ components:
           description: >-
             The estimate as it evolved: the two views' first, then each one
             the robot's views refined (the desired camera in the start frame).
+            A refined one says `target_translates` (true when the views were
+            explained by a target that moved: the kinematics' rotations
+            only, the stated distance the scale; docs/closed_loop.md) and
+            then `target_offset_m` (where the target had gone at the latest
+            view, start frame, metres) with `target_offset_sigma_m`.
           items:
             type: object
             additionalProperties: false

@@ -272,6 +272,9 @@ json EncodeBelief(const KnownMotionEstimate& belief) {
           {"target_offset_m", belief.target_translates && !belief.views.empty()
                                   ? Vector(belief.views.back().target_offset_m)
                                   : json(nullptr)},
+          {"target_offset_sigma_m", belief.target_translates && !belief.views.empty()
+                                        ? OrNull(belief.views.back().target_offset_sigma_m)
+                                        : json(nullptr)},
           {"hypothesis", EncodeHypothesis(belief.hypotheses.at(belief.chosen).refined)}};
 }
 
@@ -302,6 +305,13 @@ ApiResult<NextRevisionInput> DecodeRevisionJob(const json& job) {
     if (input.belief->points_start.size() != count) read.Fail("/belief/points_start_m", "must hold one point each");
   }
   if (input.belief && input.views.empty()) read.Fail("/views", "must hold a view to refine the belief on");
+  if (const json* probes_left = read.Member(job, "probes_left", "", false)) {
+    if (!probes_left->is_number_integer() || probes_left->get<long long>() < 0 || probes_left->get<long long>() > 10) {
+      read.Fail("/probes_left", "must be an integer from 0 to 10");
+    } else {
+      input.probes_left = probes_left->get<int>();
+    }
+  }
   if (read.failed()) return std::move(read.errors());
   return input;
 }

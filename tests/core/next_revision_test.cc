@@ -167,6 +167,57 @@ TEST(PlanNextRevision, ATargetThatMovedDuringTheProbeIsSettledWithTheStatedDista
   EXPECT_GT(2 * translating, probed);
 }
 
+// A probe that ended too close to the start (3 mm: the robot stopped short)
+// leaves both minima. With a probe left, the next revision is a second
+// probe from that view, certified under both minima in its frame; the view
+// at its end, refined with the first, settles the truth.
+TEST(PlanNextRevision, AProbeThatDidNotSeparateIsFollowedByASecondOne) {
+  int probed = 0, settled = 0;
+  for (const ProbeTestScene& scene : probe_test::ProbeTestScenes(8)) {
+    SCOPED_TRACE("seed " + std::to_string(scene.seed));
+    const SyntheticScene& truth = scene.hypotheses.truth;
+    NextRevisionInput input = InputOf(scene);
+    const Result<NextRevision> first = PlanNextRevision(input);
+    if (!first.ok() || first->kind != RevisionKind::kProbe) continue;
+    Eigen::Isometry3d T_start_short = Eigen::Isometry3d::Identity();
+    T_start_short.translation() = 0.003 * first->probe->t_start_probe.normalized();
+    input.views = {TrueView(truth, T_start_short)};
+    // No probe left: refused, as before.
+    const Result<NextRevision> refused = PlanNextRevision(input);
+    if (refused.ok()) continue;  // 3 mm was enough here
+    EXPECT_EQ(refused.error().code, ErrorCode::kProbeNotSeparating);
+    ++probed;
+    input.probes_left = 1;
+    const Result<NextRevision> second = PlanNextRevision(input);
+    ASSERT_TRUE(second.ok()) << second.error().message;
+    ASSERT_EQ(second->kind, RevisionKind::kProbe);
+    ASSERT_TRUE(second->probe.has_value());
+    EXPECT_TRUE(second->T_start_initial.isApprox(T_start_short, 1e-12));
+    EXPECT_GE(second->probe->certificates.size(), 2u);
+    for (const PathCertificate& certificate : second->probe->certificates) EXPECT_TRUE(certificate.certified);
+    // The robot at the second probe's end (the probe is in the frame of the
+    // camera it began at).
+    Eigen::Isometry3d T_short_end = Eigen::Isometry3d::Identity();
+    T_short_end.linear() = second->probe->R_start_probe;
+    T_short_end.translation() = second->probe->t_start_probe;
+    const Eigen::Isometry3d T_start_end = T_start_short * T_short_end;
+    input.views.push_back(TrueView(truth, T_start_end));
+    input.probes_left = 0;
+    const Result<NextRevision> third = PlanNextRevision(input);
+    ASSERT_TRUE(third.ok()) << third.error().message;
+    EXPECT_EQ(third->kind, RevisionKind::kPlan);
+    ASSERT_TRUE(third->belief.has_value());
+    EXPECT_LT(DegreesBetween(third->belief->R_start_desired, truth.R_initial_desired), 0.1);
+    EXPECT_LT((third->belief->t_start_desired - truth.t_initial_desired_m).norm(),
+              1e-3 * truth.t_initial_desired_m.norm());
+    if (third->run.plan.status == PlanStatus::kCertified) ++settled;
+  }
+  std::printf("a probe that stopped 3 mm from the start: %d scenes left open, %d settled by a second probe\n", probed,
+              settled);
+  EXPECT_GE(probed, 3);
+  EXPECT_EQ(settled, probed);
+}
+
 TEST(PlanNextRevision, AReplanFromAMovingStartLeavesAtTheRobotsVelocity) {
   // The first of the probe tests' scenes that is probed.
   std::optional<ProbeTestScene> scene;

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -331,6 +332,47 @@ TEST(ClosedLoop, BiasedKinematicsStillSettleTheProbeAndTheEstimateSaysHowWell) {
   const Eigen::Vector3d t(last["t_start_desired_m"][0].get<double>(), last["t_start_desired_m"][1].get<double>(),
                           last["t_start_desired_m"][2].get<double>());
   EXPECT_LT((t - scenario.scene.t_initial_desired_m).norm(), 3.0 * last["translation_sigma_m"].get<double>());
+}
+
+// The target drifts at 4 mm/s across the view from the start (a conveyor):
+// the probe settles the ambiguity all the same (a still target fits its
+// 13 mm, or a translating one when it does not), and the robot follows the
+// moving desired view. Its integral term is what removes the lag: with the
+// proportional law alone (--integral-factor 0) the robot trails the target
+// by the drift over lambda2 and never says converged.
+TEST(ClosedLoop, ADriftingTargetIsProbedSettledAndFollowedWithoutLag) {
+  const api::Scenario scenario = LoadScenarioAt(kPlanarScene);
+  for (const bool integral : {true, false}) {
+    SCOPED_TRACE(integral ? "integral" : "proportional only");
+    LoopRun run;
+    std::vector<std::string> flags = {"--target-drift", "0.004,-0.002,0"};
+    if (!integral) flags.insert(flags.end(), {"--integral-factor", "0"});
+    ASSERT_NO_FATAL_FAILURE(StartLoopRun(integral ? 208 : 209, integral ? "drift" : "drift-p", kPlanarScene, &run,
+                                         flags));
+    const nlohmann::json body = {{"robot_id", run.robot_id}, {"request", nlohmann::json::parse(SynthRequest(kPlanarScene))},
+                                 {"timeout_s", 45.0}};
+    const HttpAnswer started = run.server->Request("POST", "/v1/executions", body.dump());
+    ASSERT_EQ(started.status, 202) << started.text.substr(0, 400);
+    const nlohmann::json end = WaitForEnd(*run.server, started.body["id"], 150.0);
+    const std::vector<robot_test::LoggedStep> steps = StopAndRead(run);
+    ASSERT_FALSE(steps.empty());
+    ASSERT_TRUE(steps.back().target_offset_m.has_value());
+    // The probe settled the ambiguity though the target moved during it.
+    const auto& estimates = end["estimates"];
+    EXPECT_TRUE(std::any_of(estimates.begin(), estimates.end(),
+                            [](const nlohmann::json& e) { return e.value("source", "") == "probe"; }))
+        << estimates.dump().substr(0, 2000);
+    const robot_test::Judgement j = robot_test::JudgeLog(scenario, steps);
+    if (!integral) {
+      EXPECT_EQ(end.value("state", "?"), "timeout") << end.dump().substr(0, 2000);
+      EXPECT_GT(j.final_image_error_px, j.image_tolerance_px) << "the proportional law was expected to lag";
+      continue;
+    }
+    EXPECT_EQ(end.value("state", "?"), "converged") << end.dump().substr(0, 3000);
+    ExpectJudgedReached(scenario, steps);
+    std::printf("drifting target: converged %.1f mm from where it began\n",
+                1000.0 * steps.back().target_offset_m->norm());
+  }
 }
 
 // A user states the camera distance 20 % too long. The plan made on it is

@@ -208,10 +208,13 @@ Judgement JudgeLog(const api::Scenario& scenario, const std::vector<LoggedStep>&
   std::vector<Obstacle> obstacles;
   if (scenario.constraints && scenario.constraints->obstacles)
     for (const auto& o : *scenario.constraints->obstacles) obstacles.push_back({o.center_m, o.safe_distance_m});
+  // A drifting target (--target-drift) has moved its points, and with them
+  // the desired camera, by the step's target_offset_m.
+  const auto offset = [](const LoggedStep& step) { return step.target_offset_m.value_or(Eigen::Vector3d::Zero()); };
   for (const LoggedStep& step : steps) {
     judgement.farthest_m = std::max(judgement.farthest_m, step.t_initial_camera.norm());
     for (const Eigen::Vector3d& p : scene.points_initial_m) {
-      if (InImage(camera, step.R_initial_camera.transpose() * (p - step.t_initial_camera))) continue;
+      if (InImage(camera, step.R_initial_camera.transpose() * (p + offset(step) - step.t_initial_camera))) continue;
       if (judgement.every_feature_in_image)
         judgement.first_violation = "feature out at t=" + std::to_string(step.time_s);
       judgement.every_feature_in_image = false;
@@ -227,14 +230,15 @@ Judgement JudgeLog(const api::Scenario& scenario, const std::vector<LoggedStep>&
   judgement.final_R = last.R_initial_camera;
   judgement.final_t = last.t_initial_camera;
   double squared = 0.0;
+  const Eigen::Vector3d last_offset = offset(last);
   for (const Eigen::Vector3d& p : scene.points_initial_m) {
-    const auto reached = camera.Project(last.R_initial_camera.transpose() * (p - last.t_initial_camera));
+    const auto reached = camera.Project(last.R_initial_camera.transpose() * (p + last_offset - last.t_initial_camera));
     const auto desired = camera.Project(scene.R_initial_desired.transpose() * (p - scene.t_initial_desired_m));
     squared += reached && desired ? (*reached - *desired).squaredNorm() : 1e6;
   }
   judgement.final_image_error_px = std::sqrt(squared / static_cast<double>(scene.points_initial_m.size()));
   judgement.rotation_error_deg = RotationErrorDeg(last.R_initial_camera, scene.R_initial_desired);
-  judgement.translation_error_m = (last.t_initial_camera - scene.t_initial_desired_m).norm();
+  judgement.translation_error_m = (last.t_initial_camera - scene.t_initial_desired_m - last_offset).norm();
   return judgement;
 }
 

@@ -67,26 +67,37 @@ Plan ProbeAsPlan(const ProbePlan& probe) {
   return plan;
 }
 
-// An ambiguous two-view estimate: the probe certified under every hypothesis.
-Result<NextRevision> PlanProbeRevision(const NextRevisionInput& input, RelativePoseEstimate estimate,
-                                       SteadyClock::time_point deadline) {
+// The probe from a camera (the frame of `problem`'s initial view, at
+// T_start_initial) certified under every hypothesis of `estimate`; the
+// constraints are the start frame's.
+Result<NextRevision> ProbeFrom(const NextRevisionInput& input, const EstimationProblem& problem,
+                               RelativePoseEstimate estimate, const Eigen::Isometry3d& T_start_initial,
+                               SteadyClock::time_point deadline) {
   std::vector<std::vector<Eigen::Vector3d>> structures;
   for (const PoseHypothesis& hypothesis : estimate.hypotheses) structures.push_back(hypothesis.points_initial);
-  const std::vector<PlanningScene> scenes = MakeHypothesisScenes(input.problem, estimate, structures);
+  const std::vector<PlanningScene> scenes = MakeHypothesisScenes(problem, estimate, structures);
+  const PlanConstraints constraints = ConstraintsInFrame(input.constraints, T_start_initial);
   ProbeOptions options = input.probe;
   options.deadline = deadline;
-  Result<ProbePlan> probe = PlanProbe(scenes, input.constraints, options);
+  Result<ProbePlan> probe = PlanProbe(scenes, constraints, options);
   if (!probe.ok()) return probe.error();
   NextRevision revision;
   revision.kind = RevisionKind::kProbe;
+  revision.T_start_initial = T_start_initial;
   revision.run.estimate = std::move(estimate);
   revision.run.scene = scenes.front();
-  revision.run.constraints = input.constraints;
+  revision.run.constraints = constraints;
   revision.run.options = input.planner;
   revision.run.options.method = PlannerMethod::kProbe;
   revision.run.plan = ProbeAsPlan(probe.value());
   revision.probe = std::move(probe).value();
   return revision;
+}
+
+// An ambiguous two-view estimate: the probe from the start.
+Result<NextRevision> PlanProbeRevision(const NextRevisionInput& input, RelativePoseEstimate estimate,
+                                       SteadyClock::time_point deadline) {
+  return ProbeFrom(input, input.problem, std::move(estimate), Eigen::Isometry3d::Identity(), deadline);
 }
 
 // The known-motion problem of the views: the belief's hypothesis, or every
@@ -213,11 +224,13 @@ bool RefutesDistance(const KnownMotionEstimate& measured, double stated_distance
 // (a user off by 20 %) loses to the measurement; one it does not refute
 // fixes the scale (kFixedDistance), as does any stated distance when the
 // views fix no scale at all.
+// *measured_fits: whether the measured scale's estimate fits the views.
 Result<KnownMotionEstimate> EstimateOnStillTarget(const NextRevisionInput& input,
                                                   const RelativePoseEstimate& two_view,
-                                                  const EstimationOptions& options) {
+                                                  const EstimationOptions& options, bool* measured_fits) {
   KnownMotionProblem problem = KnownMotionProblemOf(input, two_view);
   Result<KnownMotionEstimate> measured = EstimateWithKnownMotion(problem, options);
+  *measured_fits = measured.ok() && measured->fits;
   const std::optional<double> stated = input.problem.camera_distance_m;
   if (input.belief || !stated || (measured.ok() && measured->separated && RefutesDistance(*measured, *stated)))
     return measured;
@@ -257,31 +270,32 @@ bool Settles(const NextRevisionInput& input, const Result<KnownMotionEstimate>& 
   return estimate.ok() && estimate->fits && (estimate->separated || BeliefStands(input, estimate.value()));
 }
 
-// The estimate on the robot's views: on a still target first. When that
-// does not settle it — typically the views do not fit: the kinematics'
-// translation and the views disagree beyond their noise, a target that
-// moved (a conveyor, a part pushed) or a kinematic fault — and the request
-// states a distance, on a translating target (known_motion_estimation.h,
-// target_translates: the kinematics' rotations only, the stated distance
-// the scale), taken when it settles the estimate; it says so
-// (target_translates, the offset it found with its sigma). Once taken it
-// stays for the execution's later views. Without a stated distance nothing
-// fixes a translating target's scale, and the still target's verdict
-// stands.
+// The estimate on the robot's views: on a still target first. When the
+// views do not fit it even with the scale free — the kinematics'
+// translation and the views disagree beyond their noise whatever the
+// distance: a target that moved (a conveyor, a part pushed) or a kinematic
+// fault — and the request states a distance, on a translating target
+// (known_motion_estimation.h, target_translates: the kinematics' rotations
+// only, the stated distance the scale), taken when it settles the estimate;
+// it says so (target_translates, the offset it found with its sigma). A
+// still target that fits with its scale free is never replaced: a wrong
+// stated distance is the measured scale's to refute (Scale, above), and a
+// translating target, free to absorb any translation, would keep it. Each
+// estimate decides afresh (a belief's model is not kept), so a drift that
+// stops, or a distance the motion refutes later, is seen. Without a stated
+// distance nothing fixes a translating target's scale, and the still
+// target's verdict stands.
 //
-// Not detected: a target's motion that a still target absorbs — the views
-// of a plane by few points fit a still target at a slightly wrong pose
-// (a 30 mm offset, 3 degrees: next_revision_test), or an offset along the
-// known translation, a scale error no view refutes. The offset's sigma
-// (calibration included) is then as large as the offset: the views cannot
-// tell, and the replans' estimate checks see the motion as it grows.
+// Not detected: a motion that a still target absorbs — the views of a
+// plane by few points fit a still target at a slightly wrong pose (a 30 mm
+// offset, 3 and 7 degrees in next_revision_test), and an offset along the
+// known translation is a scale error no view refutes. The replans'
+// estimate checks see the motion as it grows.
 Result<KnownMotionEstimate> EstimateOnViews(const NextRevisionInput& input, const RelativePoseEstimate& two_view,
                                             const EstimationOptions& options) {
-  const bool can_translate = input.problem.camera_distance_m.has_value();
-  if (input.belief && input.belief->target_translates && can_translate)
-    return EstimateOnTranslatingTarget(input, two_view, options);
-  Result<KnownMotionEstimate> still = EstimateOnStillTarget(input, two_view, options);
-  if (!can_translate || Settles(input, still)) return still;
+  bool measured_fits = false;
+  Result<KnownMotionEstimate> still = EstimateOnStillTarget(input, two_view, options, &measured_fits);
+  if (!input.problem.camera_distance_m || measured_fits || Settles(input, still)) return still;
   Result<KnownMotionEstimate> translating = EstimateOnTranslatingTarget(input, two_view, options);
   if (Settles(input, translating)) return translating;
   if (still.ok() && translating.ok() && !translating->reason.empty())
@@ -292,6 +306,82 @@ Result<KnownMotionEstimate> EstimateOnViews(const NextRevisionInput& input, cons
 }  // namespace
 
 const char* RevisionKindName(RevisionKind kind) { return kind == RevisionKind::kProbe ? "probe" : "plan"; }
+
+// The minima the views left, each refined hypothesis that stands for its own
+// (finite cost, not the same minimum as another), in the estimate's order
+// (the chosen first).
+std::vector<int> DistinctMinima(const KnownMotionEstimate& estimate) {
+  std::vector<int> minima = {estimate.chosen};
+  for (int h = 0; h < static_cast<int>(estimate.hypotheses.size()); ++h) {
+    const KnownMotionHypothesis& hypothesis = estimate.hypotheses[h];
+    if (h != estimate.chosen && std::isfinite(hypothesis.refined.cost) && !hypothesis.same_minimum_as)
+      minima.push_back(h);
+  }
+  return minima;
+}
+
+// The views' minima as a two-view estimate from the last view: its pixels
+// the initial ones (a feature it does not measure takes no part), each
+// minimum's desired pose and points in that camera's frame (the kinematic
+// pose; a translating target's less its offset there).
+std::pair<EstimationProblem, RelativePoseEstimate> MinimaInView(const NextRevisionInput& input,
+                                                                const KnownMotionEstimate& estimate,
+                                                                const RevisionStart& start) {
+  const Eigen::Vector3d target_offset_m =
+      estimate.target_translates && !estimate.views.empty() ? estimate.views.back().target_offset_m
+                                                            : Eigen::Vector3d::Zero();
+  const Eigen::Matrix3d R_start_view = start.T_start_camera.linear();
+  const Eigen::Vector3d t_start_view = start.T_start_camera.translation() - target_offset_m;
+  RelativePoseEstimate in_view;
+  in_view.method = estimate.hypotheses.at(estimate.chosen).refined.plane_initial ? EstimationMethod::kHomography
+                                                                                 : EstimationMethod::kEssential;
+  in_view.has_depth = true;
+  in_view.metric = estimate.metric;
+  in_view.ambiguous = true;
+  for (const int h : DistinctMinima(estimate)) {
+    KnownMotionEstimate minimum = estimate;
+    minimum.R_start_desired = estimate.hypotheses[h].refined.R_initial_desired;
+    minimum.t_start_desired = estimate.hypotheses[h].refined.t_initial_desired;
+    minimum.points_start = estimate.hypotheses[h].refined.points_initial;
+    const EstimateInView view = ExpressInView(minimum, R_start_view, t_start_view);
+    PoseHypothesis hypothesis = estimate.hypotheses[h].refined;
+    hypothesis.R_initial_desired = view.R_view_desired;
+    hypothesis.t_initial_desired = view.t_view_desired;
+    hypothesis.points_initial = view.points_view;
+    hypothesis.plane_initial.reset();
+    in_view.hypotheses.push_back(std::move(hypothesis));
+  }
+  const PoseHypothesis& chosen = in_view.hypotheses.front();
+  in_view.R_initial_desired = chosen.R_initial_desired;
+  in_view.t_initial_desired = chosen.t_initial_desired;
+  in_view.points_initial = chosen.points_initial;
+  EstimationProblem problem = input.problem;
+  const UnifiedCamera camera(problem.camera);
+  in_view.inliers = estimate.inliers;
+  for (std::size_t j = 0; j < problem.pixels_initial.size(); ++j) {
+    const std::optional<Eigen::Vector2d>& pixel = start.pixels.at(j);
+    if (pixel) {
+      problem.pixels_initial[j] = *pixel;
+    } else {
+      in_view.inliers[j] = false;
+    }
+  }
+  in_view.num_inliers = static_cast<int>(std::count(in_view.inliers.begin(), in_view.inliers.end(), true));
+  if (estimate.metric) problem.camera_distance_m = chosen.t_initial_desired.norm();
+  return {std::move(problem), std::move(in_view)};
+}
+
+// The views left several minima and the execution may probe again: the next
+// probe from the last view; nullopt when there is nothing to separate.
+std::optional<Result<NextRevision>> ProbeAgain(const NextRevisionInput& input, const KnownMotionEstimate& estimate,
+                                               SteadyClock::time_point deadline) {
+  if (input.probes_left <= 0 || input.belief || input.start || DistinctMinima(estimate).size() < 2)
+    return std::nullopt;
+  const RevisionStart start = StartOf(input);
+  auto [problem, in_view] = MinimaInView(input, estimate, start);
+  if (in_view.num_inliers < kMinCorrespondencesPlanar) return std::nullopt;
+  return ProbeFrom(input, problem, std::move(in_view), start.T_start_camera, deadline);
+}
 
 Result<NextRevision> PlanNextRevision(const NextRevisionInput& input, const EstimationOptions& options) {
   const SteadyClock::time_point deadline = DeadlineOf(input.planner);
@@ -307,11 +397,15 @@ Result<NextRevision> PlanNextRevision(const NextRevisionInput& input, const Esti
   VSPLAN_CHECK(!input.views.empty());
   Result<KnownMotionEstimate> belief = EstimateOnViews(input, two_view.value(), bounded);
   if (!belief.ok()) return belief.error();
-  if (!belief->separated && !BeliefStands(input, belief.value()))
+  if (!belief->separated && !BeliefStands(input, belief.value())) {
+    const std::string why =
+        "the robot's views do not settle the estimate: " +
+        (belief->reason.empty() ? std::string("no hypothesis is rejected") : belief->reason);
+    std::optional<Result<NextRevision>> again = ProbeAgain(input, belief.value(), deadline);
+    if (again && again->ok()) return std::move(*again);
     return Error{ErrorCode::kProbeNotSeparating,
-                 "the robot's views do not settle the estimate: " +
-                     (belief->reason.empty() ? std::string("no hypothesis is rejected") : belief->reason),
-                 ""};
+                 again ? why + "; and no further probe: " + again->error().message : why, ""};
+  }
   return PlanFromBelief(input, std::move(belief).value(), deadline);
 }
 

@@ -164,8 +164,9 @@ double TrackingErrorBoundPx(const json& summary) {
 }
 
 std::string RevisionJob(const std::string& request_json, const std::vector<json>& views,
-                        const std::optional<RevisionStart>& start, const json& belief) {
+                        const std::optional<RevisionStart>& start, const json& belief, int probes_left) {
   json job = {{"request", json::parse(request_json)}, {"views", views}};
+  if (probes_left > 0) job["probes_left"] = probes_left;
   if (start) job["start"] = api::EncodeRevisionStart(*start);
   if (!belief.is_null()) job["belief"] = belief;
   return job.dump();

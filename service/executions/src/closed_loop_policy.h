@@ -31,6 +31,9 @@ inline constexpr double kStillAngularRadps = 0.0035;
 // The view at the end of a probe averages this many periods (0.2 s at
 // 100 Hz): the pixel noise of the third view falls by sqrt(20).
 inline constexpr int kProbeViewSamples = 20;
+// Probes per execution: a probe's end that leaves several minima is probed
+// again from there (its view kept), once.
+inline constexpr int kMaxProbes = 2;
 // A feature counts in the probe's view when it is seen in this share of
 // the periods averaged. While a feature is missing there (an occluder
 // passing), the view waits for it up to kProbeViewWaitS after the probe's
@@ -118,9 +121,11 @@ double ImageMarginOf(const std::string& request_json);
 // no image margin to speak of (a probe is followed by kinematics).
 double TrackingErrorBoundPx(const nlohmann::json& summary);
 
-// The job of the next revision (api/revision_codec.h).
+// The job of the next revision (api/revision_codec.h); probes_left at a
+// probe's end.
 std::string RevisionJob(const std::string& request_json, const std::vector<nlohmann::json>& views,
-                        const std::optional<RevisionStart>& start, const nlohmann::json& belief);
+                        const std::optional<RevisionStart>& start, const nlohmann::json& belief,
+                        int probes_left = 0);
 
 // Whether a refined belief moved the desired pose beyond kEstimateMovedSigmas
 // of the previous one's uncertainty (rotation or translation), or knows it

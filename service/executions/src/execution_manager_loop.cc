@@ -53,7 +53,8 @@ json EstimateOfBelief(const json& belief) {
           {"translation_sigma_m", belief.value("translation_sigma_m", json(nullptr))},
           {"rms_px", belief.value("rms_px", json(nullptr))},
           {"target_translates", belief.value("target_translates", false)},
-          {"target_offset_m", belief.value("target_offset_m", json(nullptr))}};
+          {"target_offset_m", belief.value("target_offset_m", json(nullptr))},
+          {"target_offset_sigma_m", belief.value("target_offset_sigma_m", json(nullptr))}};
 }
 
 RevisionRecord RecordOf(int number, const std::string& kind, const std::string& reason, const RevisionAnswer& answer,
@@ -192,8 +193,9 @@ void ExecutionManager::FollowProbe(Execution& e, const dds::RobotFeedbackMessage
     return;
   }
   ++loop.probes;
-  loop.probe_view = api::EncodeLoopView(*view);
-  SubmitJob(e, RevisionJob(loop.request_json, {loop.probe_view}, std::nullopt, nullptr), "probe_end", now, now);
+  loop.probe_views.push_back(api::EncodeLoopView(*view));
+  SubmitJob(e, RevisionJob(loop.request_json, loop.probe_views, std::nullopt, nullptr, kMaxProbes - loop.probes),
+            "probe_end", now, now);
 }
 
 std::optional<std::string> ExecutionManager::ReplanReason(Execution& e, const dds::RobotFeedbackMessage& f,
@@ -248,8 +250,7 @@ void ExecutionManager::SubmitReplan(Execution& e, const dds::RobotFeedbackMessag
   const RevisionStart start{prediction.T_start_camera, prediction.pixels,
                             InitialRate{prediction.velocity_camera.linear_camera_mps,
                                         prediction.velocity_camera.angular_camera_radps, e.settings.lambda1_per_s}};
-  std::vector<json> views;
-  if (!loop.probe_view.is_null()) views.push_back(loop.probe_view);
+  std::vector<json> views = loop.probe_views;
   views.insert(views.end(), loop.recent_views.begin(), loop.recent_views.end());
   SubmitJob(e, RevisionJob(loop.request_json, views, start, loop.belief), reason, now, switch_at);
 }
@@ -296,6 +297,9 @@ void ExecutionManager::ApplyAnswer(Execution& e, RevisionAnswer answer, Clock::t
   if (job.reason == "probe_end") {
     if (!certified)
       return End(e, ExecutionState::kFailed, "the probe's end did not give a certified plan: " + why, true);
+    if (IsProbe(answer))
+      return Adopt(e, std::move(answer), "probe",
+                   "the probe's end left several minima: another probe from there, certified under each", now, now);
     return Adopt(e, std::move(answer), "plan", "the probe settled the estimate", now, now);
   }
   // A replan is planned for the robot's state at its switch instant; one that

@@ -72,9 +72,9 @@ struct LoopState {
   // The robot's recent views with their kinematic poses, for replans
   // (one every kViewSpacingS, the last kRecentViews).
   std::deque<nlohmann::json> recent_views;
-  // The view at the probe's end: every later estimate is refined on it too
-  // (the evidence that settled the hypotheses is not dropped).
-  nlohmann::json probe_view = nullptr;
+  // The views at the probes' ends: every later estimate is refined on them
+  // too (the evidence that settled the hypotheses is not dropped).
+  std::vector<nlohmann::json> probe_views;
   ExecutionClock::time_point last_view_kept;
   ExecutionClock::time_point last_replan;  // the last switch
   ExecutionClock::time_point last_job;     // the last revision job asked

@@ -13,12 +13,15 @@
 //                       "pixels": [[u, v] | null, ...],
 //                       "velocity"?: {"linear_camera_mps": [3], "angular_camera_radps": [3],
 //                                     "lambda1_per_s": l}},
-//            "belief"?: <belief>}
+//            "belief"?: <belief>,
+//            "probes_left"?: n}          (at a probe's end: further probes allowed, 0-10)
 //   view:   {"pixels": [[u, v] | null, ...], "R_start_view": [3 rows], "t_start_view_m": [3]}
 //   belief: {"R_start_desired": [3 rows], "t_start_desired_m": [3], "metric": b,
 //            "points_start_m": [[x, y, z], ...], "inliers": [b, ...],
 //            "metres_per_unit": s | null, "rotation_sigma_deg": r | null,
 //            "translation_sigma_m": t | null, "rms_px": e,
+//            "target_translates"?: b, "target_offset_m"?: [3] | null,
+//            "target_offset_sigma_m"?: s | null,
 //            "hypothesis": {"R_initial_desired", "t_initial_desired", "points_initial",
 //                           "cost", "prior_cost", "rms_px", "plane"?: {"normal", "distance"}}}
 //   revision summary: {"kind": "plan" | "probe", "R_start_initial": [3 rows],

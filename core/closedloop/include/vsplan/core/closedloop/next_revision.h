@@ -20,7 +20,11 @@
 //     (ConstraintsInFrame), the velocity as the path's initial rate (a
 //     moving start: max–min, degrees at least kMovingStart*Degree). When
 //     they do not separate, probe_not_separating with the views' reason:
-//     the loop never guesses.
+//     the loop never guesses — unless it may probe again (probes_left, at a
+//     probe's end): then the next probe, from the last view, certified under
+//     every minimum the views left (each refined hypothesis that stands for
+//     its own minimum, in that camera's frame) and separating them most; its
+//     end is refined on every view so far.
 //
 // Frames: `start` is the camera of the request's initial view; every pose
 // here is T_start_* in metres; a revision's plan is in the frame of the
@@ -70,6 +74,9 @@ struct NextRevisionInput {
   // The estimate the loop resolved before (metric), refined from on the
   // views instead of the two-view hypotheses.
   std::optional<KnownMotionEstimate> belief;
+  // At a probe's end (views, no belief): how many more probes the execution
+  // allows when the views do not settle the estimate.
+  int probes_left = 0;
 };
 
 enum class RevisionKind { kPlan, kProbe };
