@@ -46,6 +46,21 @@ NextRevisionInput InputOf(const ProbeTestScene& scene) {
   return input;
 }
 
+// The first revision of a scene when it is a probe.
+std::optional<NextRevision> FirstProbe(const NextRevisionInput& input) {
+  Result<NextRevision> first = PlanNextRevision(input);
+  if (!first.ok() || first->kind != RevisionKind::kProbe) return std::nullopt;
+  return std::move(first).value();
+}
+
+// Where a probe ends, in the frame of the camera it began at.
+Eigen::Isometry3d ProbeEndPose(const ProbePlan& probe) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = probe.R_start_probe;
+  T.translation() = probe.t_start_probe;
+  return T;
+}
+
 TEST(PlanNextRevision, AnAmbiguousPlaneIsProbedSettledAndPlannedFromTheProbe) {
   int probed = 0, settled = 0;
   for (const ProbeTestScene& scene : probe_test::ProbeTestScenes(8)) {
@@ -66,9 +81,7 @@ TEST(PlanNextRevision, AnAmbiguousPlaneIsProbedSettledAndPlannedFromTheProbe) {
     for (const PathCertificate& certificate : first->probe->certificates) EXPECT_TRUE(certificate.certified);
 
     // The robot at the probe's end, its kinematics exact.
-    Eigen::Isometry3d T_start_probe = Eigen::Isometry3d::Identity();
-    T_start_probe.linear() = first->probe->R_start_probe;
-    T_start_probe.translation() = first->probe->t_start_probe;
+    const Eigen::Isometry3d T_start_probe = ProbeEndPose(*first->probe);
     input.views = {TrueView(truth, T_start_probe)};
     const Result<NextRevision> second = PlanNextRevision(input);
     ASSERT_TRUE(second.ok()) << second.error().message;
@@ -107,14 +120,12 @@ TEST(PlanNextRevision, ATargetThatMovedDuringTheProbeIsSettledWithTheStatedDista
   int probed = 0, settled = 0, refused_unscaled = 0, translating = 0;
   for (const ProbeTestScene& scene : probe_test::ProbeTestScenes(8)) {
     SCOPED_TRACE("seed " + std::to_string(scene.seed));
-    const SyntheticScene& truth = scene.hypotheses.truth;
     NextRevisionInput input = InputOf(scene);
-    const Result<NextRevision> first = PlanNextRevision(input);
-    if (!first.ok() || first->kind != RevisionKind::kProbe) continue;
+    const std::optional<NextRevision> first = FirstProbe(input);
+    if (!first) continue;
     ++probed;
-    Eigen::Isometry3d T_start_probe = Eigen::Isometry3d::Identity();
-    T_start_probe.linear() = first->probe->R_start_probe;
-    T_start_probe.translation() = first->probe->t_start_probe;
+    const SyntheticScene& truth = scene.hypotheses.truth;
+    const Eigen::Isometry3d T_start_probe = ProbeEndPose(*first->probe);
     Eigen::Isometry3d T_target_probe = T_start_probe;  // relative to the target where it began
     T_target_probe.translation() -= offset_m;
     LoopView view = TrueView(truth, T_target_probe);
@@ -175,10 +186,10 @@ TEST(PlanNextRevision, AProbeThatDidNotSeparateIsFollowedByASecondOne) {
   int probed = 0, settled = 0;
   for (const ProbeTestScene& scene : probe_test::ProbeTestScenes(8)) {
     SCOPED_TRACE("seed " + std::to_string(scene.seed));
-    const SyntheticScene& truth = scene.hypotheses.truth;
     NextRevisionInput input = InputOf(scene);
-    const Result<NextRevision> first = PlanNextRevision(input);
-    if (!first.ok() || first->kind != RevisionKind::kProbe) continue;
+    const std::optional<NextRevision> first = FirstProbe(input);
+    if (!first) continue;
+    const SyntheticScene& truth = scene.hypotheses.truth;
     Eigen::Isometry3d T_start_short = Eigen::Isometry3d::Identity();
     T_start_short.translation() = 0.003 * first->probe->t_start_probe.normalized();
     input.views = {TrueView(truth, T_start_short)};
@@ -197,10 +208,7 @@ TEST(PlanNextRevision, AProbeThatDidNotSeparateIsFollowedByASecondOne) {
     for (const PathCertificate& certificate : second->probe->certificates) EXPECT_TRUE(certificate.certified);
     // The robot at the second probe's end (the probe is in the frame of the
     // camera it began at).
-    Eigen::Isometry3d T_short_end = Eigen::Isometry3d::Identity();
-    T_short_end.linear() = second->probe->R_start_probe;
-    T_short_end.translation() = second->probe->t_start_probe;
-    const Eigen::Isometry3d T_start_end = T_start_short * T_short_end;
+    const Eigen::Isometry3d T_start_end = T_start_short * ProbeEndPose(*second->probe);
     input.views.push_back(TrueView(truth, T_start_end));
     input.probes_left = 0;
     const Result<NextRevision> third = PlanNextRevision(input);
@@ -223,18 +231,15 @@ TEST(PlanNextRevision, AReplanFromAMovingStartLeavesAtTheRobotsVelocity) {
   std::optional<ProbeTestScene> scene;
   std::optional<NextRevision> probe;
   for (ProbeTestScene& candidate : probe_test::ProbeTestScenes(8)) {
-    Result<NextRevision> first = PlanNextRevision(InputOf(candidate));
-    if (!first.ok() || first->kind != RevisionKind::kProbe) continue;
+    probe = FirstProbe(InputOf(candidate));
+    if (!probe) continue;
     scene = std::move(candidate);
-    probe = std::move(first).value();
     break;
   }
   ASSERT_TRUE(scene && probe);
   const SyntheticScene& truth = scene->hypotheses.truth;
   NextRevisionInput input = InputOf(*scene);
-  Eigen::Isometry3d T_start_probe = Eigen::Isometry3d::Identity();
-  T_start_probe.linear() = probe->probe->R_start_probe;
-  T_start_probe.translation() = probe->probe->t_start_probe;
+  const Eigen::Isometry3d T_start_probe = ProbeEndPose(*probe->probe);
   input.views = {TrueView(truth, T_start_probe)};
   const Result<NextRevision> settled = PlanNextRevision(input);
   ASSERT_TRUE(settled.ok() && settled->belief);

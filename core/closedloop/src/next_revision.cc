@@ -155,10 +155,8 @@ void IndexAsTheRequest(const KnownMotionEstimate& belief, const RevisionStart& s
                        const std::vector<int>& correspondences, RelativePoseEstimate* estimate) {
   // A translating target: the camera relative to it is the kinematic pose
   // less the target's offset at the latest view.
-  const Eigen::Vector3d target_offset_m =
-      belief.target_translates && !belief.views.empty() ? belief.views.back().target_offset_m : Eigen::Vector3d::Zero();
-  const EstimateInView in_view =
-      ExpressInView(belief, start.T_start_camera.linear(), start.T_start_camera.translation() - target_offset_m);
+  const EstimateInView in_view = ExpressInView(belief, start.T_start_camera.linear(),
+                                               start.T_start_camera.translation() - LatestTargetOffsetM(belief));
   const std::size_t count = in_view.target_model_desired.size();
   std::vector<Eigen::Vector3d> points(count);
   std::vector<bool> inliers(count, false);
@@ -327,11 +325,8 @@ std::vector<int> DistinctMinima(const KnownMotionEstimate& estimate) {
 std::pair<EstimationProblem, RelativePoseEstimate> MinimaInView(const NextRevisionInput& input,
                                                                 const KnownMotionEstimate& estimate,
                                                                 const RevisionStart& start) {
-  const Eigen::Vector3d target_offset_m =
-      estimate.target_translates && !estimate.views.empty() ? estimate.views.back().target_offset_m
-                                                            : Eigen::Vector3d::Zero();
   const Eigen::Matrix3d R_start_view = start.T_start_camera.linear();
-  const Eigen::Vector3d t_start_view = start.T_start_camera.translation() - target_offset_m;
+  const Eigen::Vector3d t_start_view = start.T_start_camera.translation() - LatestTargetOffsetM(estimate);
   RelativePoseEstimate in_view;
   in_view.method = estimate.hypotheses.at(estimate.chosen).refined.plane_initial ? EstimationMethod::kHomography
                                                                                  : EstimationMethod::kEssential;

@@ -6,6 +6,11 @@
 
 namespace vsplan {
 
+Eigen::Vector3d LatestTargetOffsetM(const KnownMotionEstimate& estimate) {
+  return estimate.target_translates && !estimate.views.empty() ? estimate.views.back().target_offset_m
+                                                               : Eigen::Vector3d::Zero();
+}
+
 EstimateInView ExpressInView(const KnownMotionEstimate& estimate, const Eigen::Matrix3d& R_start_view,
                              const Eigen::Vector3d& t_start_view) {
   const Eigen::Matrix3d& R_start_desired = estimate.R_start_desired;

@@ -70,6 +70,7 @@ TrackingController::TrackingController(TrackedPlan plan, const ControllerOptions
   VSPLAN_CHECK(!ValidateTrackedPlan(plan_).has_value());
   VSPLAN_CHECK(options_.min_features >= 1 && options_.convergence_window >= 1);
   VSPLAN_CHECK(options_.integral_factor >= 0.0 && std::isfinite(options_.integral_factor));
+  VSPLAN_CHECK(options_.convergence_noise_factor >= 0.0 && std::isfinite(options_.convergence_noise_factor));
   VSPLAN_CHECK(options_.limits.max_linear_mps > 0.0 && options_.limits.max_angular_radps > 0.0);
   EvaluatePlannedFeatures(plan_, 1.0, &desired_);
   pose_estimate_ = PlannedPoseAndRate(plan_, 0.0).pose;
@@ -218,7 +219,10 @@ bool TrackingController::ConvergedAfter(std::span<const std::optional<Eigen::Vec
   if (statistics.features == 0) return false;
   const double residual_limit_px =
       options_.residual_floor_px + options_.residual_noise_factor * statistics.noise_sigma_px;
-  return statistics.removable_rms_px <= options_.convergence_px && statistics.error_rms_px <= residual_limit_px;
+  const double removable_limit_px =
+      options_.convergence_px + options_.convergence_noise_factor * statistics.noise_sigma_px /
+                                    std::sqrt(static_cast<double>(options_.convergence_window));
+  return statistics.removable_rms_px <= removable_limit_px && statistics.error_rms_px <= residual_limit_px;
 }
 
 ControlStep TrackingController::Step(std::span<const std::optional<Eigen::Vector2d>> measured,

@@ -36,6 +36,12 @@ struct EstimateInView {
   std::vector<Eigen::Vector3d> target_model_desired;  // the same points in the desired frame
 };
 
+// Where a translating target had gone at the estimate's latest known view
+// (KnownViewEstimate::target_offset_m, start frame, metres); zero for a
+// still target. The camera relative to the target is then its kinematic
+// pose translated by minus this.
+Eigen::Vector3d LatestTargetOffsetM(const KnownMotionEstimate& estimate);
+
 // The estimate in the frame of a camera at T_start_view (a refined view of
 // the estimate, KnownMotionEstimate::views, or a predicted pose), in the
 // estimate's units.

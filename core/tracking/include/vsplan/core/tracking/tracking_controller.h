@@ -14,7 +14,10 @@
 //                 convergence_window steps, the mean of the error the camera
 //                 can still remove (its projection L L^+ e on the range of the
 //                 interaction matrix, in pixels) is within convergence_px
-//                 RMS, and the mean error itself within
+//                 RMS plus convergence_noise_factor standard errors of a
+//                 window mean of the noise seen (sigma / sqrt(window): the
+//                 mean of pure noise is not zero, and at 1 px over 50 steps
+//                 it alone is about 0.2 px RMS), and the mean error itself within
 //                 residual_floor_px + residual_noise_factor * sigma, sigma
 //                 the pixel noise seen over the same window (the scatter of
 //                 each feature's error about its window mean), so that a
@@ -150,6 +153,8 @@ struct ControllerOptions {
   TwistLimits limits;
   int min_features = 4;         // fewer usable planned features: lost_features
   double convergence_px = 0.2;  // RMS over features of the windowed mean removable error
+  // ... plus this many standard errors of the window mean of the noise seen.
+  double convergence_noise_factor = 3.0;
   // The windowed mean error's RMS over features must be within
   // residual_floor_px + residual_noise_factor * (the window's pixel noise).
   double residual_floor_px = 1.0;
