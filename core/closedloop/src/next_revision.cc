@@ -318,6 +318,23 @@ std::vector<int> DistinctMinima(const KnownMotionEstimate& estimate) {
   return minima;
 }
 
+// Hypothesis h of a known-motion estimate seen from the camera at
+// (R_start_view, t_start_view): its desired pose and points in that frame.
+PoseHypothesis HypothesisInView(const KnownMotionEstimate& estimate, int h, const Eigen::Matrix3d& R_start_view,
+                                const Eigen::Vector3d& t_start_view) {
+  KnownMotionEstimate minimum = estimate;
+  minimum.R_start_desired = estimate.hypotheses[h].refined.R_initial_desired;
+  minimum.t_start_desired = estimate.hypotheses[h].refined.t_initial_desired;
+  minimum.points_start = estimate.hypotheses[h].refined.points_initial;
+  const EstimateInView view = ExpressInView(minimum, R_start_view, t_start_view);
+  PoseHypothesis hypothesis = estimate.hypotheses[h].refined;
+  hypothesis.R_initial_desired = view.R_view_desired;
+  hypothesis.t_initial_desired = view.t_view_desired;
+  hypothesis.points_initial = view.points_view;
+  hypothesis.plane_initial.reset();
+  return hypothesis;
+}
+
 // The views' minima as a two-view estimate from the last view: its pixels
 // the initial ones (a feature it does not measure takes no part), each
 // minimum's desired pose and points in that camera's frame (the kinematic
@@ -333,25 +350,13 @@ std::pair<EstimationProblem, RelativePoseEstimate> MinimaInView(const NextRevisi
   in_view.has_depth = true;
   in_view.metric = estimate.metric;
   in_view.ambiguous = true;
-  for (const int h : DistinctMinima(estimate)) {
-    KnownMotionEstimate minimum = estimate;
-    minimum.R_start_desired = estimate.hypotheses[h].refined.R_initial_desired;
-    minimum.t_start_desired = estimate.hypotheses[h].refined.t_initial_desired;
-    minimum.points_start = estimate.hypotheses[h].refined.points_initial;
-    const EstimateInView view = ExpressInView(minimum, R_start_view, t_start_view);
-    PoseHypothesis hypothesis = estimate.hypotheses[h].refined;
-    hypothesis.R_initial_desired = view.R_view_desired;
-    hypothesis.t_initial_desired = view.t_view_desired;
-    hypothesis.points_initial = view.points_view;
-    hypothesis.plane_initial.reset();
-    in_view.hypotheses.push_back(std::move(hypothesis));
-  }
+  for (const int h : DistinctMinima(estimate))
+    in_view.hypotheses.push_back(HypothesisInView(estimate, h, R_start_view, t_start_view));
   const PoseHypothesis& chosen = in_view.hypotheses.front();
   in_view.R_initial_desired = chosen.R_initial_desired;
   in_view.t_initial_desired = chosen.t_initial_desired;
   in_view.points_initial = chosen.points_initial;
   EstimationProblem problem = input.problem;
-  const UnifiedCamera camera(problem.camera);
   in_view.inliers = estimate.inliers;
   for (std::size_t j = 0; j < problem.pixels_initial.size(); ++j) {
     const std::optional<Eigen::Vector2d>& pixel = start.pixels.at(j);
