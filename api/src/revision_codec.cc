@@ -258,24 +258,24 @@ json EncodeBelief(const KnownMotionEstimate& belief) {
   json inliers = json::array();
   for (const bool inlier : belief.inliers) inliers.push_back(inlier);
   const std::optional<KnownMotionUncertainty>& sigma = belief.uncertainty;
-  return {{"R_start_desired", Rows(belief.R_start_desired)},
-          {"t_start_desired_m", Vector(belief.t_start_desired)},
-          {"metric", belief.metric},
-          {"points_start_m", Points(belief.points_start)},
-          {"inliers", inliers},
-          {"metres_per_unit", OrNull(belief.metres_per_unit)},
-          {"rotation_sigma_deg", sigma ? json(sigma->rotation_with_calibration_deg) : json(nullptr)},
-          {"translation_sigma_m", sigma ? json(sigma->translation_with_calibration_m) : json(nullptr)},
-          {"rms_px", belief.rms_px},
-          {"target_translates", belief.target_translates},
-          // Where the target had moved at the latest view (start frame).
-          {"target_offset_m", belief.target_translates && !belief.views.empty()
-                                  ? Vector(belief.views.back().target_offset_m)
-                                  : json(nullptr)},
-          {"target_offset_sigma_m", belief.target_translates && !belief.views.empty()
-                                        ? OrNull(belief.views.back().target_offset_sigma_m)
-                                        : json(nullptr)},
-          {"hypothesis", EncodeHypothesis(belief.hypotheses.at(belief.chosen).refined)}};
+  return {
+      {"R_start_desired", Rows(belief.R_start_desired)},
+      {"t_start_desired_m", Vector(belief.t_start_desired)},
+      {"metric", belief.metric},
+      {"points_start_m", Points(belief.points_start)},
+      {"inliers", inliers},
+      {"metres_per_unit", OrNull(belief.metres_per_unit)},
+      {"rotation_sigma_deg", sigma ? json(sigma->rotation_with_calibration_deg) : json(nullptr)},
+      {"translation_sigma_m", sigma ? json(sigma->translation_with_calibration_m) : json(nullptr)},
+      {"rms_px", belief.rms_px},
+      {"target_translates", belief.target_translates},
+      // Where the target had moved at the latest view (start frame).
+      {"target_offset_m",
+       belief.target_translates && !belief.views.empty() ? Vector(belief.views.back().target_offset_m) : json(nullptr)},
+      {"target_offset_sigma_m", belief.target_translates && !belief.views.empty()
+                                    ? OrNull(belief.views.back().target_offset_sigma_m)
+                                    : json(nullptr)},
+      {"hypothesis", EncodeHypothesis(belief.hypotheses.at(belief.chosen).refined)}};
 }
 
 ApiResult<NextRevisionInput> DecodeRevisionJob(const json& job) {

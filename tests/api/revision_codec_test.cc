@@ -16,10 +16,10 @@ using nlohmann::json;
 json Request() {
   json correspondences = json::array();
   for (int i = 0; i < 6; ++i)
-    correspondences.push_back({{"initial", {100.0 + 40 * i, 120.0 + 15 * (i % 3)}},
-                               {"desired", {110.0 + 35 * i, 200.0 - 10 * (i % 2)}}});
-  return {{"camera", {{"model", "pinhole"}, {"fx", 400}, {"fy", 400}, {"cx", 320}, {"cy", 240}, {"width", 640},
-                      {"height", 480}}},
+    correspondences.push_back(
+        {{"initial", {100.0 + 40 * i, 120.0 + 15 * (i % 3)}}, {"desired", {110.0 + 35 * i, 200.0 - 10 * (i % 2)}}});
+  return {{"camera",
+           {{"model", "pinhole"}, {"fx", 400}, {"fy", 400}, {"cx", 320}, {"cy", 240}, {"width", 640}, {"height", 480}}},
           {"correspondences", correspondences},
           {"scale", {{"distance_m", 0.5}}}};
 }
@@ -51,9 +51,8 @@ KnownMotionEstimate TranslatingBelief() {
 }
 
 TEST(RevisionCodecTest, AProbesEndSaysHowManyProbesAreLeft) {
-  const json job = {{"request", Request()},
-                    {"views", {EncodeLoopView(View(0.05)), EncodeLoopView(View(0.08))}},
-                    {"probes_left", 1}};
+  const json job = {
+      {"request", Request()}, {"views", {EncodeLoopView(View(0.05)), EncodeLoopView(View(0.08))}}, {"probes_left", 1}};
   const ApiResult<NextRevisionInput> input = DecodeRevisionJob(job);
   ASSERT_TRUE(input.ok()) << input.error().front().message;
   EXPECT_EQ(input->probes_left, 1);

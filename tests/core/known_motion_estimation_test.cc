@@ -603,9 +603,10 @@ TEST(KnownMotionEstimation, ATargetThatTranslatedDuringTheProbeIsSettledByTheRot
     EXPECT_LT((translating->views.front().target_offset_m - offset_m).norm(), 0.25 * offset_m.norm())
         << "seed " << seed;
   }
-  std::printf("a target translated during the probe: the still model fits %d of %d; the translating one "
-              "separates %d, %d on another minimum\n",
-              still_fits, kScenes, separated, wrong);
+  std::printf(
+      "a target translated during the probe: the still model fits %d of %d; the translating one "
+      "separates %d, %d on another minimum\n",
+      still_fits, kScenes, separated, wrong);
   // A lateral probe's known translation absorbs a small offset in the
   // rare scene; the rest refute a still target.
   EXPECT_LE(still_fits, kScenes / 10);

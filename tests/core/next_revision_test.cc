@@ -169,9 +169,10 @@ TEST(PlanNextRevision, ATargetThatMovedDuringTheProbeIsSettledWithTheStatedDista
     const Eigen::Vector3d t_start_end = T_start_probe * second->run.scene.t_initial_desired;
     EXPECT_LT((t_start_end - (truth.t_initial_desired_m + offset_m)).norm(), 1e-3 * truth.t_initial_desired_m.norm());
   }
-  std::printf("a target moved during the probe: %d of 8 scenes probed, %d settled and certified, %d of them as a "
-              "translating target; %d refused without a distance\n",
-              probed, settled, translating, refused_unscaled);
+  std::printf(
+      "a target moved during the probe: %d of 8 scenes probed, %d settled and certified, %d of them as a "
+      "translating target; %d refused without a distance\n",
+      probed, settled, translating, refused_unscaled);
   EXPECT_GE(probed, 5);
   EXPECT_GE(2 * refused_unscaled, probed);
   EXPECT_EQ(settled, probed);

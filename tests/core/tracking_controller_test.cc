@@ -158,8 +158,7 @@ DriftRun RunDrifting(ControlLaw law, double integral_factor) {
   const TrackedPlan plan = BentPathPlan(PinholeCamera());
   Disturbances drift;
   drift.target_drift_mps = Eigen::Vector3d(0.01, 0.0, 0.0);
-  EyeInHandSimulator sim(plan.scene.camera.intrinsics(), plan.scene.points_initial, PixelNoise{}, MotionPose{},
-                         drift);
+  EyeInHandSimulator sim(plan.scene.camera.intrinsics(), plan.scene.points_initial, PixelNoise{}, MotionPose{}, drift);
   sim.BeginExecution();
   ControllerOptions options;
   options.law = law;

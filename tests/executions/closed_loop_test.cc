@@ -347,9 +347,10 @@ TEST(ClosedLoop, ADriftingTargetIsProbedSettledAndFollowedWithoutLag) {
     LoopRun run;
     std::vector<std::string> flags = {"--target-drift", "0.004,-0.002,0"};
     if (!integral) flags.insert(flags.end(), {"--integral-factor", "0"});
-    ASSERT_NO_FATAL_FAILURE(StartLoopRun(integral ? 208 : 209, integral ? "drift" : "drift-p", kPlanarScene, &run,
-                                         flags));
-    const nlohmann::json body = {{"robot_id", run.robot_id}, {"request", nlohmann::json::parse(SynthRequest(kPlanarScene))},
+    ASSERT_NO_FATAL_FAILURE(
+        StartLoopRun(integral ? 208 : 209, integral ? "drift" : "drift-p", kPlanarScene, &run, flags));
+    const nlohmann::json body = {{"robot_id", run.robot_id},
+                                 {"request", nlohmann::json::parse(SynthRequest(kPlanarScene))},
                                  {"timeout_s", 45.0}};
     const HttpAnswer started = run.server->Request("POST", "/v1/executions", body.dump());
     ASSERT_EQ(started.status, 202) << started.text.substr(0, 400);
@@ -359,9 +360,9 @@ TEST(ClosedLoop, ADriftingTargetIsProbedSettledAndFollowedWithoutLag) {
     ASSERT_TRUE(steps.back().target_offset_m.has_value());
     // The probe settled the ambiguity though the target moved during it.
     const auto& estimates = end["estimates"];
-    EXPECT_TRUE(std::any_of(estimates.begin(), estimates.end(),
-                            [](const nlohmann::json& e) { return e.value("source", "") == "probe"; }))
-        << estimates.dump().substr(0, 2000);
+    EXPECT_TRUE(std::any_of(estimates.begin(), estimates.end(), [](const nlohmann::json& e) {
+      return e.value("source", "") == "probe";
+    })) << estimates.dump().substr(0, 2000);
     const robot_test::Judgement j = robot_test::JudgeLog(scenario, steps);
     if (!integral) {
       EXPECT_EQ(end.value("state", "?"), "timeout") << end.dump().substr(0, 2000);

@@ -223,8 +223,7 @@ bool RefutesDistance(const KnownMotionEstimate& measured, double stated_distance
 // fixes the scale (kFixedDistance), as does any stated distance when the
 // views fix no scale at all.
 // *measured_fits: whether the measured scale's estimate fits the views.
-Result<KnownMotionEstimate> EstimateOnStillTarget(const NextRevisionInput& input,
-                                                  const RelativePoseEstimate& two_view,
+Result<KnownMotionEstimate> EstimateOnStillTarget(const NextRevisionInput& input, const RelativePoseEstimate& two_view,
                                                   const EstimationOptions& options, bool* measured_fits) {
   KnownMotionProblem problem = KnownMotionProblemOf(input, two_view);
   Result<KnownMotionEstimate> measured = EstimateWithKnownMotion(problem, options);
@@ -297,7 +296,8 @@ Result<KnownMotionEstimate> EstimateOnViews(const NextRevisionInput& input, cons
   Result<KnownMotionEstimate> translating = EstimateOnTranslatingTarget(input, two_view, options);
   if (Settles(input, translating)) return translating;
   if (still.ok() && translating.ok() && !translating->reason.empty())
-    still->reason += "; as a translating target (the kinematics' rotations, the stated distance): " + translating->reason;
+    still->reason +=
+        "; as a translating target (the kinematics' rotations, the stated distance): " + translating->reason;
   return still;
 }
 
@@ -375,8 +375,7 @@ std::pair<EstimationProblem, RelativePoseEstimate> MinimaInView(const NextRevisi
 // probe from the last view; nullopt when there is nothing to separate.
 std::optional<Result<NextRevision>> ProbeAgain(const NextRevisionInput& input, const KnownMotionEstimate& estimate,
                                                SteadyClock::time_point deadline) {
-  if (input.probes_left <= 0 || input.belief || input.start || DistinctMinima(estimate).size() < 2)
-    return std::nullopt;
+  if (input.probes_left <= 0 || input.belief || input.start || DistinctMinima(estimate).size() < 2) return std::nullopt;
   const RevisionStart start = StartOf(input);
   auto [problem, in_view] = MinimaInView(input, estimate, start);
   if (in_view.num_inliers < kMinCorrespondencesPlanar) return std::nullopt;
@@ -398,9 +397,8 @@ Result<NextRevision> PlanNextRevision(const NextRevisionInput& input, const Esti
   Result<KnownMotionEstimate> belief = EstimateOnViews(input, two_view.value(), bounded);
   if (!belief.ok()) return belief.error();
   if (!belief->separated && !BeliefStands(input, belief.value())) {
-    const std::string why =
-        "the robot's views do not settle the estimate: " +
-        (belief->reason.empty() ? std::string("no hypothesis is rejected") : belief->reason);
+    const std::string why = "the robot's views do not settle the estimate: " +
+                            (belief->reason.empty() ? std::string("no hypothesis is rejected") : belief->reason);
     std::optional<Result<NextRevision>> again = ProbeAgain(input, belief.value(), deadline);
     if (again && again->ok()) return std::move(*again);
     return Error{ErrorCode::kProbeNotSeparating,

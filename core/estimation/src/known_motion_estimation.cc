@@ -160,7 +160,8 @@ bool SameMinimum(const Context& context, const Candidate& better, const Candidat
 // (a known view's six parameters and its prior's six residuals cancel; for
 // a translating target its prior has three, the rotation's).
 int ResidualDof(const Context& context, const Candidate& candidate) {
-  const int free_translations = context.problem.target_translates ? 3 * static_cast<int>(context.problem.views.size()) : 0;
+  const int free_translations =
+      context.problem.target_translates ? 3 * static_cast<int>(context.problem.views.size()) : 0;
   int dof = -PoseParameterCount(context.observations.views[kDesiredView].freedom) - (candidate.planar ? 3 : 0) -
             free_translations;
   for (int j : IndicesOf(candidate.inliers)) {

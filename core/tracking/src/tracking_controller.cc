@@ -304,9 +304,9 @@ CameraTwist TrackingController::FinalTwist(const CameraTwist& unit_gain_twist, c
   twist_integral_ += last_integral_advance_;
   const double mu = options_.integral_factor * lambda * lambda;
   const Eigen::Matrix3d R_camera_initial = R_initial_camera.transpose();
-  return CameraTwist{lambda * unit_gain_twist.linear_camera_mps + mu * (R_camera_initial * twist_integral_.head<3>()),
-                     lambda * unit_gain_twist.angular_camera_radps +
-                         mu * (R_camera_initial * twist_integral_.tail<3>())};
+  return CameraTwist{
+      lambda * unit_gain_twist.linear_camera_mps + mu * (R_camera_initial * twist_integral_.head<3>()),
+      lambda * unit_gain_twist.angular_camera_radps + mu * (R_camera_initial * twist_integral_.tail<3>())};
 }
 
 void TrackingController::UndoIntegralAdvance() {

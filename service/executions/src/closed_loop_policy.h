@@ -124,8 +124,7 @@ double TrackingErrorBoundPx(const nlohmann::json& summary);
 // The job of the next revision (api/revision_codec.h); probes_left at a
 // probe's end.
 std::string RevisionJob(const std::string& request_json, const std::vector<nlohmann::json>& views,
-                        const std::optional<RevisionStart>& start, const nlohmann::json& belief,
-                        int probes_left = 0);
+                        const std::optional<RevisionStart>& start, const nlohmann::json& belief, int probes_left = 0);
 
 // Whether a refined belief moved the desired pose beyond kEstimateMovedSigmas
 // of the previous one's uncertainty (rotation or translation), or knows it
