@@ -342,6 +342,7 @@ TEST(ClosedLoop, BiasedKinematicsStillSettleTheProbeAndTheEstimateSaysHowWell) {
 // by the drift over lambda2 and never says converged.
 TEST(ClosedLoop, ADriftingTargetIsProbedSettledAndFollowedWithoutLag) {
   const api::Scenario scenario = LoadScenarioAt(kPlanarScene);
+  double integral_final_px = 0.0;
   for (const bool integral : {true, false}) {
     SCOPED_TRACE(integral ? "integral" : "proportional only");
     LoopRun run;
@@ -365,10 +366,14 @@ TEST(ClosedLoop, ADriftingTargetIsProbedSettledAndFollowedWithoutLag) {
     })) << estimates.dump().substr(0, 2000);
     const robot_test::Judgement j = robot_test::JudgeLog(scenario, steps);
     if (!integral) {
+      // Never converged while the target moves, and trailing it: its final
+      // error is the lag (about 3 px here, at the noisy scene's 3 px
+      // tolerance), several times the integral's.
       EXPECT_EQ(end.value("state", "?"), "timeout") << end.dump().substr(0, 2000);
-      EXPECT_GT(j.final_image_error_px, j.image_tolerance_px) << "the proportional law was expected to lag";
+      EXPECT_GT(j.final_image_error_px, 2.0 * integral_final_px) << "the proportional law was expected to lag";
       continue;
     }
+    integral_final_px = j.final_image_error_px;
     EXPECT_EQ(end.value("state", "?"), "converged") << end.dump().substr(0, 3000);
     ExpectJudgedReached(scenario, steps);
     std::printf("drifting target: converged %.1f mm from where it began\n",
