@@ -88,8 +88,10 @@
 // the image error then obeys de/dt = L v + de/dt|target, and a proportional
 // law lags a target moving at constant speed by (de/dt|target) / lambda2
 // (4 mm/s at lambda2 = 2/s: 2 mm, several pixels); it never says converged.
-// On the final reference the image laws and PBVS therefore carry an integral
-// estimate of that term, in twist space:
+// Wherever a law regulates to the desired view — the tracking law on the
+// final reference, classic IBVS and PBVS throughout (they always go
+// straight to it) — it therefore carries an integral estimate of that
+// term, in twist space:
 //   v = lambda2 u + mu R_camera_initial J,   u = the law's twist at unit
 //   gain (-L^+ e for IBVS), J = the integral of R_initial_camera u dt, mu =
 //   integral_factor * lambda2^2.
